@@ -207,4 +207,25 @@ pub enum IoError {
         /// What the value should have been, e.g. "an unsigned integer".
         expected: &'static str,
     },
+
+    /// A scene key of the metadata record ([`crate::TrajectoryMeta`]) holds a value that
+    /// cannot be parsed.
+    #[error("metadata key {key:?} of {} is {value:?}: expected {expected}", path.display())]
+    BadMetadata {
+        /// File being read.
+        path: PathBuf,
+        /// The key, e.g. `"frozen_ids"`.
+        key: &'static str,
+        /// The value found.
+        value: String,
+        /// What the value should be.
+        expected: &'static str,
+    },
+
+    /// The caller's metadata holds a key that [`crate::TrajectoryMeta`] writes.
+    #[error("metadata key {key:?} is written by pm-io from the TrajectoryMeta; remove it from the caller's metadata")]
+    ReservedMetadataKey {
+        /// The key.
+        key: &'static str,
+    },
 }

@@ -9,6 +9,7 @@
 //! | observables | `/observables` ([`OBSERVABLES_TOPIC`]) | `json` | `pm_io.Observables` (jsonschema) |
 //! | discrete events | caller's topics, e.g. `/bond_breaks` | `json` | `pm_io.Event` (jsonschema) |
 //! | run description | metadata record `"scenario"` ([`METADATA_NAME`]) | | |
+//! | the scene: dimension, box, species names, frozen ids | keys of that record ([`TrajectoryMeta`]) | | |
 //!
 //! Frames are PointClouds in frame `"world"` with fields `x`, `y`, `z` (FLOAT32),
 //! `species` (UINT16) and `speed` (FLOAT32), 20 bytes per particle; see the
@@ -72,11 +73,13 @@ mod point_cloud;
 mod reader;
 mod sim_time;
 mod trajectory;
+pub mod trajectory_meta;
 mod writer;
 
 pub use error::IoError;
 pub use reader::read_trajectory;
 pub use trajectory::{ChannelInfo, Event, Frame, ObservableRow, Trajectory};
+pub use trajectory_meta::TrajectoryMeta;
 pub use writer::TrajectoryWriter;
 
 /// Topic of the particle frames (`foxglove.PointCloud`, protobuf).

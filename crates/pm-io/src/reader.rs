@@ -8,7 +8,7 @@ use mcap::records::Record;
 use crate::json_message::JsonContext;
 use crate::point_cloud::{self, MessageContext};
 use crate::trajectory::{ChannelInfo, Frame, Trajectory};
-use crate::{IoError, events, observables};
+use crate::{IoError, TrajectoryMeta, events, observables};
 
 /// What a channel holds, decided from its topic, schema name and encodings.
 #[derive(Clone, Copy)]
@@ -25,7 +25,8 @@ enum Kind {
 /// The file must be a complete MCAP file (a writer that was finished, explicitly or on
 /// drop); chunk, data-section and summary CRCs are verified, and so are the message
 /// counts in the summary. Channels this crate does not write are listed in
-/// [`Trajectory::channels`] but otherwise skipped.
+/// [`Trajectory::channels`] but otherwise skipped. The scene keys of the metadata
+/// ([`TrajectoryMeta`]) are parsed: a malformed one is an [`IoError::BadMetadata`].
 ///
 /// The whole file is loaded into memory, which suits tests and post-processing of
 /// moderate runs.
@@ -136,6 +137,7 @@ pub fn read_trajectory(path: impl AsRef<Path>) -> Result<Trajectory, IoError> {
             }
         }
     }
+    trajectory.meta = TrajectoryMeta::parse(&trajectory.metadata, path)?;
     trajectory.channels = channels.into_values().map(|(info, _)| info).collect();
     Ok(trajectory)
 }

@@ -2,11 +2,15 @@
 
 use std::collections::BTreeMap;
 
+use crate::TrajectoryMeta;
+
 /// Everything read back from a trajectory file.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Trajectory {
     /// Key/values of the `"scenario"` metadata record (empty if the file has none).
     pub metadata: BTreeMap<String, String>,
+    /// The scene keys of that record, parsed (absent or empty where not recorded).
+    pub meta: TrajectoryMeta,
     /// The `library` string of the MCAP header, e.g. `"pm-io 0.1.0"`.
     pub library: String,
     /// Particle frames from `/particles`, in file order.

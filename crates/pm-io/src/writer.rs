@@ -9,7 +9,7 @@ use mcap::records::{MessageHeader, Metadata};
 use mcap::{Compression, WriteOptions};
 
 use crate::point_cloud::FrameEncoder;
-use crate::{IoError, descriptor, events, observables, sim_time};
+use crate::{IoError, TrajectoryMeta, descriptor, events, observables, sim_time};
 
 /// Target uncompressed chunk size: chunks are compressed and written out when they
 /// pass this size, so a long run reaches disk every MiB of data or so.
@@ -51,6 +51,31 @@ impl TrajectoryWriter {
     /// text) and `"program"` (e.g. `"pm-cli 0.1.0"`), plus any other keys. The MCAP
     /// header's `library` field is set to `"pm-io <version>"`.
     pub fn create(path: &Path, metadata: &BTreeMap<String, String>) -> Result<Self, IoError> {
+        Self::create_record(path, metadata)
+    }
+
+    /// [`TrajectoryWriter::create`] with the scene's [`TrajectoryMeta`] stored beside
+    /// `metadata` in the same record (its keys, [`TrajectoryMeta::entries`]), so that a
+    /// picture of the frames knows the box, the species names and the walls
+    /// (`pm-cli render`, `pm_render::render`).
+    ///
+    /// `metadata` must not hold those keys ([`IoError::ReservedMetadataKey`]).
+    pub fn create_with_meta(
+        path: &Path,
+        metadata: &BTreeMap<String, String>,
+        meta: &TrajectoryMeta,
+    ) -> Result<Self, IoError> {
+        let mut record = metadata.clone();
+        for (key, value) in meta.entries() {
+            if record.insert(key.to_owned(), value).is_some() {
+                return Err(IoError::ReservedMetadataKey { key });
+            }
+        }
+        Self::create_record(path, &record)
+    }
+
+    /// Creates the file with `metadata` as the whole `"scenario"` record.
+    fn create_record(path: &Path, metadata: &BTreeMap<String, String>) -> Result<Self, IoError> {
         let file = File::create(path).map_err(|source| IoError::Create {
             path: path.to_owned(),
             source,

@@ -273,3 +273,53 @@ fn missing_files_and_non_mcap_files_give_errors_with_the_path() {
     let err = TrajectoryWriter::create(&dir.join("x.mcap"), &common::metadata()).unwrap_err();
     assert!(matches!(err, IoError::Create { .. }), "{err}");
 }
+
+#[test]
+fn the_scene_metadata_is_stored_beside_the_callers_and_read_back_parsed() {
+    let path = common::temp_path("meta.mcap");
+    let meta = pm_io::TrajectoryMeta {
+        dimension: Some(3),
+        box_lengths: Some(vec![10.0, 12.5, 8.0]),
+        species: vec!["fluid".into(), "wall".into()],
+        frozen_ids: vec![0..4, 9..10],
+    };
+    TrajectoryWriter::create_with_meta(&path, &common::metadata(), &meta)
+        .unwrap()
+        .finish()
+        .unwrap();
+    let back = read_trajectory(&path).unwrap();
+    assert_eq!(back.meta, meta);
+    let mut record = common::metadata();
+    record.extend([
+        ("dimension".to_owned(), "3".to_owned()),
+        ("box".to_owned(), "[10.0, 12.5, 8.0]".to_owned()),
+        ("species".to_owned(), r#"["fluid","wall"]"#.to_owned()),
+        ("frozen_ids".to_owned(), "[[0,4],[9,10]]".to_owned()),
+    ]);
+    assert_eq!(back.metadata, record, "the keys and values pm-cli run wrote");
+
+    let mut taken = common::metadata();
+    taken.insert("box".to_owned(), "[1.0, 1.0]".to_owned());
+    let err = TrajectoryWriter::create_with_meta(&common::temp_path("taken.mcap"), &taken, &meta)
+        .unwrap_err();
+    assert!(
+        matches!(err, IoError::ReservedMetadataKey { key: "box" }),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn a_reversed_frozen_range_is_a_read_error() {
+    let path = common::temp_path("reversed.mcap");
+    let mut metadata = common::metadata();
+    metadata.insert("frozen_ids".to_owned(), "[[5,2]]".to_owned());
+    TrajectoryWriter::create(&path, &metadata)
+        .unwrap()
+        .finish()
+        .unwrap();
+    let err = read_trajectory(&path).unwrap_err();
+    assert!(
+        matches!(&err, IoError::BadMetadata { key: "frozen_ids", value, .. } if value == "[[5,2]]"),
+        "{err:?}"
+    );
+}
