@@ -205,9 +205,9 @@ pub fn markdown_table(header: &[&str], rows: &[Vec<String>]) -> String {
 }
 
 /// Draws `series` on `chart` into `docs/figures/<file>`.
-pub fn save_chart(file: &str, chart: &pm_cli::plot::Chart, series: &[pm_cli::plot::Series]) {
+pub fn save_chart(file: &str, chart: &pm_render::plot::Chart, series: &[pm_render::plot::Series]) {
     let path = crate::workspace_root().join("docs/figures").join(file);
-    pm_cli::plot::line_chart(&path, chart, series)
+    pm_render::plot::line_chart(&path, chart, series)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     eprintln!("accuracy: wrote {}", path.display());
 }
@@ -215,7 +215,7 @@ pub fn save_chart(file: &str, chart: &pm_cli::plot::Chart, series: &[pm_cli::plo
 /// `docs/figures/accuracy_dpd.png`: the temperature and pressure deviations (%) against the
 /// cost, one series per scheme and quantity, points joined in order of dt.
 fn plot(points: &[Point]) {
-    use pm_cli::plot::{Chart, Series, SeriesStyle};
+    use pm_render::plot::{Chart, Series, SeriesStyle};
     let limit = pressure_limit(points);
     let mut series = Vec::new();
     for scheme in Scheme::ALL {

@@ -81,7 +81,7 @@ pub fn eos(threads: usize) {
 /// `docs/figures/fig02_eos.png`: the measured states of the fitted range with their errors,
 /// this fit and the review's, per temperature.
 fn plot(states: &[State], fit: &VdwFit) {
-    use pm_cli::plot::{Chart, Series, SeriesStyle, line_chart};
+    use pm_render::plot::{Chart, Series, SeriesStyle, line_chart};
     let mut series = Vec::new();
     for kt in TEMPERATURES {
         let measured: Vec<_> = states

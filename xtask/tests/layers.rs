@@ -50,7 +50,15 @@ fn workspace_crates_respect_the_layers() {
     let deps = dependencies();
     let workspace: BTreeSet<&str> = deps.keys().map(String::as_str).collect();
     for c in [
-        "pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io", "pm-cli", "xtask",
+        "pmcore",
+        "pm-md",
+        "pm-dpd",
+        "pm-sph",
+        "pm-walls",
+        "pm-io",
+        "pm-render",
+        "pm-cli",
+        "xtask",
     ] {
         assert!(
             workspace.contains(c),
@@ -64,11 +72,20 @@ fn workspace_crates_respect_the_layers() {
         ("pm-sph", &["pmcore"][..]),
         ("pm-walls", &["pmcore"][..]),
         ("pm-io", &["pmcore"][..]),
+        ("pm-render", &["pm-io", "pmcore"][..]),
         (
             "pm-cli",
-            &["pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io"][..],
+            &[
+                "pmcore",
+                "pm-md",
+                "pm-dpd",
+                "pm-sph",
+                "pm-walls",
+                "pm-io",
+                "pm-render",
+            ][..],
         ),
-        ("xtask", &["pm-cli"][..]),
+        ("xtask", &["pm-cli", "pm-render"][..]),
         // Test support: a dev-dependency of the others, never a normal one.
         ("pm-testkit", &["pmcore"][..]),
     ]);
@@ -112,5 +129,16 @@ fn the_core_does_no_io_and_knows_no_formats() {
                 "{engine} must not know the {format} format"
             );
         }
+    }
+}
+
+#[test]
+fn the_pictures_know_no_command_line() {
+    let deps = dependencies();
+    for cli in ["clap", "miette", "ron", "indicatif"] {
+        assert!(
+            !deps["pm-render"].contains(cli),
+            "pm-render is a library for any program: it must not use {cli}"
+        );
     }
 }

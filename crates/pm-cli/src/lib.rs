@@ -10,16 +10,12 @@ pub mod eos_pressure;
 pub mod laplace;
 pub mod load;
 pub mod mobility;
-pub mod picture;
-pub mod plot;
 pub mod probes;
-pub mod render;
 pub mod ringing;
 pub mod run;
 pub mod scenario;
 pub mod stats;
 pub mod summary;
-pub mod trajectory_meta;
 
 pub use load::{Loaded, ScenarioError, load_file, load_str, revalidate};
 pub use run::{RunFailure, RunOptions, run};

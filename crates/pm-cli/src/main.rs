@@ -1,8 +1,9 @@
 //! `pm-cli`: run or check a scenario.
 
 use clap::{Parser, Subcommand};
-use pm_cli::render::{ColourBy, Outputs, Plane, RenderOptions, Selection};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pm_cli::{DEMO_SCENARIO, Loaded, RunOptions, Status, load_file, load_str, run};
+use pm_render::{ColourBy, Outputs, Plane, Progress, RenderOptions, Selection};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::Ordering;
@@ -72,20 +73,87 @@ struct RenderArgs {
     #[arg(long, value_name = "PX", default_value_t = 600)]
     size: u32,
     /// Plane to draw on; 3D runs are projected onto it (2D runs: xy only).
-    #[arg(long, value_enum, default_value_t = Plane::Xy)]
-    plane: Plane,
+    #[arg(long, value_enum, default_value_t = PlaneArg::Xy)]
+    plane: PlaneArg,
     /// 3D: only particles with LO <= coordinate < HI along the axis normal to the plane.
     #[arg(long, value_name = "LO,HI", value_parser = parse_slab)]
     slab: Option<[f64; 2]>,
     /// Disc colours: by species (walls grey) or by speed (viridis).
-    #[arg(long, value_enum, default_value_t = ColourBy::Species)]
-    colour_by: ColourBy,
+    #[arg(long, value_enum, default_value_t = ColourByArg::Species)]
+    colour_by: ColourByArg,
     /// Disc radius in length units.
     #[arg(long, default_value_t = 0.5)]
     radius: f64,
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+}
+
+/// `--plane`: [`Plane`]'s values.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum PlaneArg {
+    Xy,
+    Xz,
+    Yz,
+}
+
+impl From<PlaneArg> for Plane {
+    fn from(p: PlaneArg) -> Plane {
+        match p {
+            PlaneArg::Xy => Plane::Xy,
+            PlaneArg::Xz => Plane::Xz,
+            PlaneArg::Yz => Plane::Yz,
+        }
+    }
+}
+
+/// `--colour-by`: [`ColourBy`]'s values.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ColourByArg {
+    Species,
+    Speed,
+}
+
+impl From<ColourByArg> for ColourBy {
+    fn from(c: ColourByArg) -> ColourBy {
+        match c {
+            ColourByArg::Species => ColourBy::Species,
+            ColourByArg::Speed => ColourBy::Speed,
+        }
+    }
+}
+
+/// A progress bar on stderr for [`pm_render::render_with_progress`], shown for more than
+/// one frame.
+struct FrameBar(ProgressBar);
+
+impl FrameBar {
+    /// Hidden until [`Progress::start`] is told of more than one frame.
+    fn new() -> FrameBar {
+        let bar = ProgressBar::hidden();
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} frames  eta {eta}",
+            )
+            .expect("static template"),
+        );
+        FrameBar(bar)
+    }
+}
+
+impl Progress for FrameBar {
+    fn start(&self, frames: usize) {
+        if frames > 1 {
+            self.0.set_length(frames as u64);
+            self.0.set_draw_target(ProgressDrawTarget::stderr());
+        }
+    }
+    fn frame_done(&self) {
+        self.0.inc(1);
+    }
+    fn finish(&self) {
+        self.0.finish_and_clear();
+    }
 }
 
 /// `--slab LO,HI`: two numbers.
@@ -105,9 +173,9 @@ fn render(args: RenderArgs) -> ExitCode {
     };
     let opts = RenderOptions {
         selection,
-        plane: args.plane,
+        plane: args.plane.into(),
         slab: args.slab,
-        colour_by: args.colour_by,
+        colour_by: args.colour_by.into(),
         size: args.size,
         radius: args.radius,
     };
@@ -124,9 +192,13 @@ fn render(args: RenderArgs) -> ExitCode {
     let outputs = Outputs {
         frames_dir,
         strip: args.strip,
-        progress: !args.quiet,
     };
-    match pm_cli::render::render_file(&args.trajectory, &opts, &outputs) {
+    let result = if args.quiet {
+        pm_render::render(&args.trajectory, &opts, &outputs)
+    } else {
+        pm_render::render_with_progress(&args.trajectory, &opts, &outputs, &FrameBar::new())
+    };
+    match result {
         Ok(files) => {
             for f in files {
                 println!("{}", f.display());

@@ -8,9 +8,8 @@ use crate::mobility;
 use crate::probes::Probes;
 use crate::stats::estimate;
 use crate::summary::{Status, Summary};
-use crate::trajectory_meta;
 use indicatif::{ProgressBar, ProgressStyle};
-use pm_io::TrajectoryWriter;
+use pm_io::{TrajectoryMeta, TrajectoryWriter};
 use pmcore::{
     BondBreak, DVec2, DVec3, Observables, Observer, ObserverError, Particles, Scene, SimBox,
     Vector, work,
@@ -257,20 +256,12 @@ fn run_in<V: Vector>(
             "program".to_owned(),
             format!("pm-cli {}", env!("CARGO_PKG_VERSION")),
         );
-        meta.insert("dimension".to_owned(), s.dimension.to_string());
-        meta.insert(
-            "box".to_owned(),
-            format!("{:?}", crate::load::box_lengths(s)),
-        );
-        meta.insert(
-            trajectory_meta::SPECIES.to_owned(),
-            trajectory_meta::species_json(scene.particles()),
-        );
-        meta.insert(
-            trajectory_meta::FROZEN_IDS.to_owned(),
-            trajectory_meta::frozen_ids_json(scene.particles()),
-        );
-        *writer.lock().expect("writer lock") = Some(TrajectoryWriter::create(path, &meta)?);
+        let scene_meta = TrajectoryMeta::of(scene.particles(), &crate::load::box_lengths(s));
+        *writer.lock().expect("writer lock") = Some(TrajectoryWriter::create_with_meta(
+            path,
+            &meta,
+            &scene_meta,
+        )?);
         scene.add_observer(Box::new(FramesToMcap {
             every: s.run.frame_every,
             bx: scene.system.bx,

@@ -223,7 +223,9 @@ pub enum IoError {
     },
 
     /// The caller's metadata holds a key that [`crate::TrajectoryMeta`] writes.
-    #[error("metadata key {key:?} is written by pm-io from the TrajectoryMeta; remove it from the caller's metadata")]
+    #[error(
+        "metadata key {key:?} is written by pm-io from the TrajectoryMeta; remove it from the caller's metadata"
+    )]
     ReservedMetadataKey {
         /// The key.
         key: &'static str,

@@ -203,7 +203,12 @@ mod tests {
                 (FROZEN_IDS, "[[0,3],[5,6],[8,10]]".to_owned()),
             ]
         );
-        let back = parse(&entries.iter().map(|(k, v)| (*k, v.as_str())).collect::<Vec<_>>());
+        let back = parse(
+            &entries
+                .iter()
+                .map(|(k, v)| (*k, v.as_str()))
+                .collect::<Vec<_>>(),
+        );
         assert_eq!(back.unwrap(), meta);
     }
 
@@ -234,6 +239,9 @@ mod tests {
         assert_eq!(key_of(&[(BOX, "[1.0, NaN]")]), BOX);
         assert_eq!(key_of(&[(DIMENSION, "3"), (BOX, "[1.0, 2.0]")]), BOX);
         let err = parse(&[(FROZEN_IDS, "[[5,2]]")]).unwrap_err().to_string();
-        assert!(err.contains("frozen_ids") && err.contains("[[5,2]]"), "{err}");
+        assert!(
+            err.contains("frozen_ids") && err.contains("[[5,2]]"),
+            "{err}"
+        );
     }
 }

@@ -296,7 +296,10 @@ fn the_scene_metadata_is_stored_beside_the_callers_and_read_back_parsed() {
         ("species".to_owned(), r#"["fluid","wall"]"#.to_owned()),
         ("frozen_ids".to_owned(), "[[0,4],[9,10]]".to_owned()),
     ]);
-    assert_eq!(back.metadata, record, "the keys and values pm-cli run wrote");
+    assert_eq!(
+        back.metadata, record,
+        "the keys and values pm-cli run wrote"
+    );
 
     let mut taken = common::metadata();
     taken.insert("box".to_owned(), "[1.0, 1.0]".to_owned());

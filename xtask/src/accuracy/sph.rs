@@ -216,7 +216,7 @@ fn orders(values: &[f64]) -> Vec<f64> {
 }
 
 fn plot(resolution: &[ChannelPoint], time_step: &[ChannelPoint], drift: &[DriftPoint]) {
-    use pm_cli::plot::{Chart, Series, SeriesStyle};
+    use pm_render::plot::{Chart, Series, SeriesStyle};
     let points = |v: &[ChannelPoint]| {
         v.iter()
             .map(|p| (p.wall_seconds, 100.0 * p.error, 0.0))

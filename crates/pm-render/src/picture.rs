@@ -1,10 +1,12 @@
 //! RGB pictures shared by [`crate::render`] and [`crate::plot`]: an owned pixel buffer that
-//! plotters draws into, the bundled font its text uses, side-by-side strips and PNG files.
+//! plotters draws into, the bundled font its text uses, side-by-side strips and PNG files
+//! (written, and read back for checks).
 
 use plotters::prelude::BitMapBackend;
 use plotters::style::FontStyle;
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{BufReader, BufWriter};
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 use thiserror::Error;
@@ -54,6 +56,44 @@ pub enum PictureError {
         /// The operating system's error.
         #[source]
         source: std::io::Error,
+    },
+    /// The PNG file could not be opened.
+    #[error("cannot open {}", path.display())]
+    Open {
+        /// The file.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The PNG file could not be decoded.
+    #[error("cannot decode PNG {}", path.display())]
+    Decode {
+        /// The file.
+        path: PathBuf,
+        /// The decoder's error.
+        #[source]
+        source: png::DecodingError,
+    },
+    /// The PNG is not 8-bit RGB, the only kind [`Picture::write_png`] writes.
+    #[error("PNG {} is {colour:?} at {depth:?}: expected 8-bit RGB", path.display())]
+    NotRgb8 {
+        /// The file.
+        path: PathBuf,
+        /// Its colour type.
+        colour: png::ColorType,
+        /// Its bit depth.
+        depth: png::BitDepth,
+    },
+    /// The PNG's pixels do not fit in this machine's address space.
+    #[error("PNG {} of {width} x {height} pixels is too large to read", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
     },
     /// Encoding or writing the PNG failed.
     #[error("cannot write PNG {}", path.display())]
@@ -109,6 +149,13 @@ impl Picture {
         [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
     }
 
+    /// The number of pixels of `colour` in columns `x` and rows `y`.
+    pub fn count(&self, x: Range<u32>, y: Range<u32>, colour: [u8; 3]) -> usize {
+        y.flat_map(|y| x.clone().map(move |x| (x, y)))
+            .filter(|&(x, y)| self.pixel(x, y) == colour)
+            .count()
+    }
+
     /// The pictures side by side, left to right, top-aligned; shorter ones are padded below
     /// with the background. The width is the sum of the widths.
     pub fn side_by_side(pictures: &[Picture]) -> Picture {
@@ -161,6 +208,48 @@ impl Picture {
         let mut writer = encoder.write_header().map_err(encode)?;
         writer.write_image_data(&self.rgb).map_err(encode)?;
         writer.finish().map_err(encode)
+    }
+}
+
+impl Picture {
+    /// Reads an 8-bit RGB PNG (as [`Picture::write_png`] writes).
+    pub fn read_png(path: &Path) -> Result<Picture, PictureError> {
+        let file = File::open(path).map_err(|source| PictureError::Open {
+            path: path.to_owned(),
+            source,
+        })?;
+        let decode = |source| PictureError::Decode {
+            path: path.to_owned(),
+            source,
+        };
+        let mut reader = png::Decoder::new(BufReader::new(file))
+            .read_info()
+            .map_err(decode)?;
+        let (colour, depth) = reader.output_color_type();
+        if (colour, depth) != (png::ColorType::Rgb, png::BitDepth::Eight) {
+            return Err(PictureError::NotRgb8 {
+                path: path.to_owned(),
+                colour,
+                depth,
+            });
+        }
+        let info = reader.info();
+        let (width, height) = (info.width, info.height);
+        let size = reader
+            .output_buffer_size()
+            .ok_or_else(|| PictureError::TooLarge {
+                path: path.to_owned(),
+                width,
+                height,
+            })?;
+        let mut rgb = vec![0; size];
+        let info = reader.next_frame(&mut rgb).map_err(decode)?;
+        rgb.truncate(info.buffer_size());
+        Ok(Picture {
+            width: info.width,
+            height: info.height,
+            rgb,
+        })
     }
 }
 

@@ -2,7 +2,7 @@
 //! reference (xtask's equation-of-state and accuracy figures).
 //!
 //! ```no_run
-//! use pm_cli::plot::{Chart, Series, SeriesStyle, line_chart};
+//! use pm_render::plot::{Chart, Series, SeriesStyle, line_chart};
 //! let measured = Series::new("measured", SeriesStyle::Points, vec![(1.0, 2.1, 0.1), (2.0, 3.9, 0.2)]);
 //! let exact = Series::new("p = 2 rho", SeriesStyle::Line, vec![(1.0, 2.0, 0.0), (2.0, 4.0, 0.0)]);
 //! line_chart("eos.png".as_ref(), &Chart::new("EOS", "rho", "p"), &[measured, exact]).unwrap();

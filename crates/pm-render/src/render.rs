@@ -1,4 +1,4 @@
-//! `pm-cli render`: particle frames of a trajectory as pictures, the review's figure view.
+//! Particle frames of a trajectory as pictures, the review's figure view (`pm-cli render`).
 //!
 //! Every particle is a disc of radius [`RenderOptions::radius`] (length units) in the box,
 //! seen on a plane: in 2D the plane itself, in 3D the projection onto `xy`, `xz` or `yz`
@@ -11,10 +11,24 @@
 //! one picture. Discs are not repeated across periodic edges: one near an edge is cut there.
 //!
 //! The box, the species names and the frozen particles come from the trajectory's metadata
-//! ([`crate::trajectory_meta`]); a file without a box is drawn in the bounds of its particles.
+//! ([`pm_io::TrajectoryMeta`], written by [`pm_io::TrajectoryWriter::create_with_meta`]); a
+//! file without a box is drawn in the bounds of its particles.
+//!
+//! ```no_run
+//! use pm_render::{Outputs, RenderOptions, Selection, render};
+//! let opts = RenderOptions {
+//!     selection: Selection::Times(vec![0.0, 24.0]),
+//!     ..RenderOptions::default()
+//! };
+//! let out = Outputs {
+//!     strip: Some("strip.png".into()),
+//!     ..Outputs::default()
+//! };
+//! let written = render("run.mcap".as_ref(), &opts, &out).unwrap();
+//! assert_eq!(written, vec![std::path::PathBuf::from("strip.png")]);
+//! ```
 
 use crate::picture::{PALETTE, Picture, PictureError, draw_error, rgb};
-use crate::trajectory_meta;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use rayon::prelude::*;
@@ -35,7 +49,7 @@ pub fn species_colour(index: u16) -> [u8; 3] {
 }
 
 /// The plane a frame is drawn on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Plane {
     /// x to the right, y up, seen from +z.
     Xy,
@@ -68,7 +82,7 @@ impl fmt::Display for Plane {
 }
 
 /// What the disc colours show.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ColourBy {
     /// One colour per species; frozen particles grey.
     Species,
@@ -101,7 +115,8 @@ pub struct RenderOptions {
     /// Width of a frame in pixels when the plane's horizontal edge is the longer one
     /// (otherwise its height above the caption).
     pub size: u32,
-    /// Disc radius in length units (0.5: discs of diameter 1, the usual particle size).
+    /// Disc radius in length units (0.5: discs of diameter 1, the usual particle size), at
+    /// most the longer plotted edge of the box.
     pub radius: f64,
 }
 
@@ -120,6 +135,9 @@ impl Default for RenderOptions {
 
 /// Smallest and largest accepted `size`.
 pub const SIZE_RANGE: [u32; 2] = [64, 8192];
+
+/// Most pixels of a strip (`3` bytes each): 128 Mi pixels, 384 MiB.
+pub const MAX_STRIP_PIXELS: u64 = 1 << 27;
 
 /// Why a trajectory could not be rendered.
 #[derive(Debug, Error)]
@@ -210,6 +228,32 @@ pub enum RenderError {
         /// The radius asked for.
         radius: f64,
     },
+    /// A disc radius larger than the box (its disc would be larger than the frame).
+    #[error(
+        "--radius {radius}: expected at most {max}, the longer edge of the box on the plane (a larger disc covers the whole frame)"
+    )]
+    RadiusBeyondBox {
+        /// The radius asked for.
+        radius: f64,
+        /// The longer plotted edge of the box.
+        max: f64,
+    },
+    /// A strip of too many pixels.
+    #[error(
+        "--strip: {frames} frames of {width} x {height} pixels make a strip of {pixels} pixels, more than {max}; choose fewer frames (--every, --times) or a smaller --size"
+    )]
+    StripTooLarge {
+        /// Frames in the strip.
+        frames: usize,
+        /// Width of a frame.
+        width: u32,
+        /// Height of a frame.
+        height: u32,
+        /// Pixels of the strip.
+        pixels: u64,
+        /// [`MAX_STRIP_PIXELS`].
+        max: u64,
+    },
     /// Drawing or writing a picture failed.
     #[error(transparent)]
     Picture(#[from] PictureError),
@@ -229,11 +273,14 @@ pub struct View {
 }
 
 impl View {
-    /// The view of a trajectory with at least one frame.
+    /// The view of a trajectory with at least one frame. Frozen id ranges beyond the
+    /// frame's particles are cut to them.
     pub fn of(t: &pm_io::Trajectory) -> View {
-        let lengths_meta = trajectory_meta::box_lengths(&t.metadata);
-        let dimension = trajectory_meta::dimension(&t.metadata)
-            .or(lengths_meta.as_ref().map(Vec::len))
+        let lengths_meta = t.meta.box_lengths.as_ref();
+        let dimension = t
+            .meta
+            .dimension
+            .or(lengths_meta.map(Vec::len))
             .unwrap_or_else(|| {
                 let flat = t
                     .frames
@@ -244,7 +291,7 @@ impl View {
             });
         let mut lengths = [0.0; 3];
         match lengths_meta {
-            Some(l) => lengths[..l.len()].copy_from_slice(&l),
+            Some(l) => lengths.iter_mut().zip(l).for_each(|(to, &l)| *to = l),
             None => {
                 for p in t.frames.iter().flat_map(|f| &f.positions) {
                     for a in 0..dimension {
@@ -258,14 +305,16 @@ impl View {
         }
         let n = t.frames.first().map_or(0, |f| f.positions.len());
         let mut frozen = vec![false; n];
-        for r in trajectory_meta::frozen_ranges(&t.metadata) {
-            let r = r.start.min(n)..r.end.min(n);
-            frozen[r].fill(true);
+        for r in &t.meta.frozen_ids {
+            let r = (r.start as usize).min(n)..(r.end as usize).min(n);
+            if let Some(ids) = frozen.get_mut(r) {
+                ids.fill(true);
+            }
         }
         View {
             dimension,
             lengths,
-            species: trajectory_meta::species_names(&t.metadata),
+            species: t.meta.species.clone(),
             frozen,
         }
     }
@@ -282,6 +331,14 @@ impl View {
         }
         if self.dimension == 2 && opts.plane != Plane::Xy {
             return Err(RenderError::PlaneIn2d { plane: opts.plane });
+        }
+        let (a, b, _, _) = opts.plane.axes();
+        let max = self.lengths[a].max(self.lengths[b]);
+        if opts.radius > max {
+            return Err(RenderError::RadiusBeyondBox {
+                radius: opts.radius,
+                max,
+            });
         }
         if let Some([lo, hi]) = opts.slab {
             if self.dimension == 2 {
@@ -653,43 +710,74 @@ fn draw_caption(
     Ok(())
 }
 
-/// Where `render_file` writes.
+/// Where [`render`] writes.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Outputs {
     /// One PNG per chosen frame in this directory, named `<stem>_<step>.png`.
     pub frames_dir: Option<PathBuf>,
     /// The chosen frames side by side in one PNG.
     pub strip: Option<PathBuf>,
-    /// A progress bar on stderr (when it is a terminal).
-    pub progress: bool,
 }
 
-/// Renders the chosen frames of the trajectory at `path` and returns the files written.
-pub fn render_file(
+/// Told of the frames as they are drawn (a progress bar); frames are drawn in parallel, so
+/// `frame_done` is called from several threads.
+pub trait Progress: Sync {
+    /// Drawing of `frames` frames begins.
+    fn start(&self, frames: usize);
+    /// One more frame is drawn (and written).
+    fn frame_done(&self);
+    /// All frames are drawn.
+    fn finish(&self);
+}
+
+/// No progress report.
+impl Progress for () {
+    fn start(&self, _: usize) {}
+    fn frame_done(&self) {}
+    fn finish(&self) {}
+}
+
+/// Renders the chosen frames of the trajectory at `path` (written through pm-io) and returns
+/// the files written: the frame files in frame order, then the strip.
+pub fn render(
     path: &Path,
     opts: &RenderOptions,
     out: &Outputs,
+) -> Result<Vec<PathBuf>, RenderError> {
+    render_with_progress(path, opts, out, &())
+}
+
+/// [`render`], telling `progress` of each frame drawn.
+pub fn render_with_progress(
+    path: &Path,
+    opts: &RenderOptions,
+    out: &Outputs,
+    progress: &dyn Progress,
 ) -> Result<Vec<PathBuf>, RenderError> {
     let t = open(path)?;
     let view = View::of(&t);
     view.check(opts)?;
     let chosen = select_frames(&t.frames, &opts.selection)?;
     let frames: Vec<&pm_io::Frame> = chosen.iter().map(|&i| &t.frames[i]).collect();
+    if out.strip.is_some() {
+        let layout = Layout::new(&view, opts.plane, opts.size);
+        let (width, height) = (layout.width, layout.plot_height + layout.caption_height);
+        let pixels = frames.len() as u64 * u64::from(width) * u64::from(height);
+        if pixels > MAX_STRIP_PIXELS {
+            return Err(RenderError::StripTooLarge {
+                frames: frames.len(),
+                width,
+                height,
+                pixels,
+                max: MAX_STRIP_PIXELS,
+            });
+        }
+    }
     let look = Look::of(&view, &frames);
     let stem = path
         .file_stem()
         .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned());
-    let bar = if out.progress && frames.len() > 1 {
-        indicatif::ProgressBar::new(frames.len() as u64)
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} frames  eta {eta}",
-        )
-        .expect("static template"),
-    );
+    progress.start(frames.len());
     let rendered: Vec<(Option<PathBuf>, Option<Picture>)> = frames
         .par_iter()
         .map(|frame| {
@@ -702,11 +790,11 @@ pub fn render_file(
                 }
                 None => None,
             };
-            bar.inc(1);
+            progress.frame_done();
             Ok((file, out.strip.is_some().then_some(picture)))
         })
         .collect::<Result<_, RenderError>>()?;
-    bar.finish_and_clear();
+    progress.finish();
     let (mut written, pictures): (Vec<Option<PathBuf>>, Vec<Option<Picture>>) =
         rendered.into_iter().unzip();
     if let Some(strip) = &out.strip {

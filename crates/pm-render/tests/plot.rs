@@ -1,10 +1,10 @@
-//! `pm_cli::plot::line_chart`: a chart of a measured series with error bars against a
+//! `pm_render::plot::line_chart`: a chart of a measured series with error bars against a
 //! reference line is a valid PNG of the size asked for, with both series' colours drawn;
 //! logarithmic axes work; points a log axis cannot show are refused.
 
-use pm_cli::picture::{PALETTE, Picture};
-use pm_cli::plot::{Chart, PlotError, Series, SeriesStyle, chart_picture, line_chart};
-use std::io::BufReader;
+use pm_render::Picture;
+use pm_render::picture::PALETTE;
+use pm_render::plot::{Chart, PlotError, Series, SeriesStyle, chart_picture, line_chart};
 
 fn series() -> Vec<Series> {
     let measured = (1..=6)
@@ -28,25 +28,15 @@ fn count(p: &Picture, colour: [u8; 3]) -> usize {
 
 #[test]
 fn a_chart_is_a_png_of_the_size_asked_for() {
-    let dir = std::env::temp_dir().join(format!("pm-cli-plot-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("pm-render-plot-{}", std::process::id()));
     let path = dir.join("eos.png");
     let mut chart = Chart::new("equation of state", "rho", "p");
     chart.width = 640;
     chart.height = 480;
     line_chart(&path, &chart, &series()).unwrap();
 
-    let file = std::fs::File::open(&path).unwrap();
-    let mut reader = png::Decoder::new(BufReader::new(file)).read_info().unwrap();
-    let mut rgb = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut rgb).unwrap();
-    assert_eq!((info.width, info.height), (640, 480));
-    assert_eq!(info.color_type, png::ColorType::Rgb);
-    rgb.truncate(info.buffer_size());
-    let p = Picture {
-        width: info.width,
-        height: info.height,
-        rgb,
-    };
+    let p = Picture::read_png(&path).unwrap();
+    assert_eq!((p.width, p.height), (640, 480));
     assert_eq!(
         p,
         chart_picture(&chart, &series()).unwrap(),
@@ -77,7 +67,7 @@ fn log_axes_draw_and_refuse_what_they_cannot_show() {
         vec![(0.01, 1e-4, 2e-4), (0.02, 4e-4, 1e-4), (0.04, 1.6e-3, 1e-4)],
     )];
     let p = chart_picture(&chart, &s).unwrap();
-    let dir = std::env::temp_dir().join(format!("pm-cli-plot-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("pm-render-plot-{}", std::process::id()));
     line_chart(&dir.join("log.png"), &chart, &s).unwrap();
     assert_eq!((p.width, p.height), (800, 600));
     assert!(count(&p, PALETTE[0]) > 100);
