@@ -92,8 +92,11 @@ struct RenderArgs {
 /// `--plane`: [`Plane`]'s values.
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum PlaneArg {
+    /// x to the right, y up, seen from +z.
     Xy,
+    /// x to the right, z up, seen from -y.
     Xz,
+    /// y to the right, z up, seen from +x.
     Yz,
 }
 
@@ -110,7 +113,9 @@ impl From<PlaneArg> for Plane {
 /// `--colour-by`: [`ColourBy`]'s values.
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum ColourByArg {
+    /// One colour per species; frozen particles grey.
     Species,
+    /// Viridis by speed; frozen particles grey.
     Speed,
 }
 
