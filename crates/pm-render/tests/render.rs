@@ -91,7 +91,7 @@ fn particles_in_the_left_half_colour_only_the_left_half() {
     write_trajectory(
         &path,
         &[20.0, 10.0],
-        &[n_fluid as u32..n as u32],
+        std::slice::from_ref(&(n_fluid as u32..n as u32)),
         &[(0.0, pos.clone(), species, vec![0.0; n])],
     );
     let size = 400;
