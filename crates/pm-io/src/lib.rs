@@ -72,6 +72,7 @@ mod observables;
 mod point_cloud;
 mod reader;
 mod sim_time;
+mod summary_order;
 mod trajectory;
 pub mod trajectory_meta;
 mod writer;

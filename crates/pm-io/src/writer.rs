@@ -9,7 +9,7 @@ use mcap::records::{MessageHeader, Metadata};
 use mcap::{Compression, WriteOptions};
 
 use crate::point_cloud::FrameEncoder;
-use crate::{IoError, TrajectoryMeta, descriptor, events, observables, sim_time};
+use crate::{IoError, TrajectoryMeta, descriptor, events, observables, sim_time, summary_order};
 
 /// Target uncompressed chunk size: chunks are compressed and written out when they
 /// pass this size, so a long run reaches disk every MiB of data or so.
@@ -76,10 +76,17 @@ impl TrajectoryWriter {
 
     /// Creates the file with `metadata` as the whole `"scenario"` record.
     fn create_record(path: &Path, metadata: &BTreeMap<String, String>) -> Result<Self, IoError> {
-        let file = File::create(path).map_err(|source| IoError::Create {
-            path: path.to_owned(),
-            source,
-        })?;
+        // Readable too: `finish` reads the summary back to order it.
+        let file = File::options()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(true)
+            .open(path)
+            .map_err(|source| IoError::Create {
+                path: path.to_owned(),
+                source,
+            })?;
         let mcap_err = |operation| {
             move |source| IoError::Mcap {
                 path: path.to_owned(),
@@ -248,7 +255,8 @@ impl TrajectoryWriter {
     }
 
     /// Writes the last chunk, the summary section and the footer, then syncs the file
-    /// to disk. Always call this, also when stopping early.
+    /// to disk. Always call this, also when stopping early. The same calls give the same
+    /// bytes: the summary lists schemas and channels by ascending id.
     pub fn finish(mut self) -> Result<(), IoError> {
         self.finish_in_place()
     }
@@ -267,10 +275,15 @@ impl TrajectoryWriter {
             operation: "finishing",
             source,
         };
-        let file = mcap
+        let mut file = mcap
             .into_inner()
             .into_inner()
             .map_err(|e| flush_err(e.into_error()))?;
+        summary_order::order_summary(&mut file).map_err(|source| IoError::Flush {
+            path: self.path.clone(),
+            operation: "ordering the summary section",
+            source,
+        })?;
         file.sync_all().map_err(flush_err)
     }
 

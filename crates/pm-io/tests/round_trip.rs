@@ -326,3 +326,42 @@ fn a_reversed_frozen_range_is_a_read_error() {
         "{err:?}"
     );
 }
+
+/// Writes a trajectory with four channels and three schemas to `path`.
+fn write_four_channels(path: &std::path::Path) {
+    let mut out = TrajectoryWriter::create(path, &common::metadata()).unwrap();
+    for frame in 0..3 {
+        let (positions, species, speed) = common::particles(frame, 8);
+        let time = frame as f64;
+        out.write_frame(frame as u64, time, &positions, &species, &speed)
+            .unwrap();
+        out.write_observables(frame as u64, time, &[("kinetic_energy", time)])
+            .unwrap();
+        for topic in ["/bond_breaks", "/drops"] {
+            out.write_event(topic, frame as u64, time, &json!({"n": frame}))
+                .unwrap();
+        }
+    }
+    out.finish().unwrap();
+}
+
+/// The mcap writer lists the summary's schemas and channels in a random order; pm-io sorts
+/// them by id, so the same calls write the same bytes (and the file still reads back, its
+/// summary CRC checked).
+#[test]
+fn the_same_trajectory_written_twice_is_the_same_bytes() {
+    let (a, b) = (
+        common::temp_path("same_a.mcap"),
+        common::temp_path("same_b.mcap"),
+    );
+    write_four_channels(&a);
+    write_four_channels(&b);
+    assert!(
+        std::fs::read(&a).unwrap() == std::fs::read(&b).unwrap(),
+        "two writes of one trajectory differ"
+    );
+    let back = read_trajectory(&a).unwrap();
+    let ids: Vec<u16> = back.channels.iter().map(|c| c.id).collect();
+    assert_eq!(ids.len(), 4);
+    assert_eq!(back.events.len(), 6);
+}
