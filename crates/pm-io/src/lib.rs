@@ -16,7 +16,9 @@
 //! `point_cloud` module source for the layout. Every message's log time is the
 //! simulation time in nanoseconds; a frame's MCAP sequence number is its step,
 //! observables and events carry `step` and `time` in their JSON. Chunks are
-//! zstd-compressed and closed every 1 MiB of data.
+//! zstd-compressed and closed every 1 MiB of data or [`CHUNK_MESSAGES`] messages, whichever
+//! comes first, and flushed to the operating system when closed: after a crash (kill -9) a
+//! stream reader recovers every message but at most the last `CHUNK_MESSAGES`.
 //!
 //! In Foxglove: open the file, add a 3D panel (the `/particles` topic, colour by
 //! `species` or `speed`) and a Plot panel (`/observables.<name>`).
@@ -81,7 +83,7 @@ pub use error::IoError;
 pub use reader::read_trajectory;
 pub use trajectory::{ChannelInfo, Event, Frame, ObservableRow, Trajectory};
 pub use trajectory_meta::TrajectoryMeta;
-pub use writer::TrajectoryWriter;
+pub use writer::{CHUNK_MESSAGES, TrajectoryWriter};
 
 /// Topic of the particle frames (`foxglove.PointCloud`, protobuf).
 pub const PARTICLES_TOPIC: &str = "/particles";

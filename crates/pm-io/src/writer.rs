@@ -15,6 +15,12 @@ use crate::{IoError, TrajectoryMeta, descriptor, events, observables, sim_time, 
 /// pass this size, so a long run reaches disk every MiB of data or so.
 const CHUNK_SIZE: u64 = 1024 * 1024;
 
+/// Most messages in one chunk: a chunk is also closed, compressed and flushed to the
+/// operating system after this many messages, so that a killed process loses at most the
+/// last `CHUNK_MESSAGES` messages (or the last 1 MiB of data, whichever is fewer). A count,
+/// not a wall-clock time, so that identical runs still write identical files.
+pub const CHUNK_MESSAGES: usize = 256;
+
 type McapWriter = mcap::Writer<BufWriter<File>>;
 
 /// Writes one trajectory file.
@@ -27,7 +33,8 @@ type McapWriter = mcap::Writer<BufWriter<File>>;
 /// Dropping an unfinished writer finishes it on a best-effort basis, so an early
 /// return or a panic that unwinds still leaves a valid file; errors there cannot be
 /// returned and are printed to stderr. A process that is killed leaves a file without
-/// summary: every complete chunk in it can still be salvaged with `mcap recover`.
+/// summary: every message but at most the last [`CHUNK_MESSAGES`] is in a complete chunk
+/// that a stream reader reads (or `mcap recover` salvages).
 ///
 /// Every message's MCAP log time (and publish time) is the simulation time in
 /// nanoseconds, `round(time * 1e9)`; times must be finite and non-negative.
@@ -35,6 +42,8 @@ pub struct TrajectoryWriter {
     path: PathBuf,
     /// `None` once finished.
     mcap: Option<McapWriter>,
+    /// Messages written since the writer last closed a chunk itself.
+    in_chunk: usize,
     particles_channel: u16,
     /// Created by the first `write_observables`, with a schema naming its observables.
     observables_channel: Option<u16>,
@@ -122,6 +131,7 @@ impl TrajectoryWriter {
         Ok(Self {
             path: path.to_owned(),
             mcap: Some(mcap),
+            in_chunk: 0,
             particles_channel,
             observables_channel: None,
             event_schema: None,
@@ -165,10 +175,9 @@ impl TrajectoryWriter {
         let data = self.frames.encode(log_time, positions, species, speed);
         write_message(
             &mut self.mcap,
+            &mut self.in_chunk,
             &self.path,
-            self.particles_channel,
-            sequence,
-            log_time,
+            header(self.particles_channel, sequence, log_time),
             data,
             "writing a frame",
         )
@@ -241,17 +250,14 @@ impl TrajectoryWriter {
 
     /// Compresses and writes out the current chunk and flushes it to the operating
     /// system, so that everything written so far survives a crash (recoverable with
-    /// `mcap recover`). Not needed for correctness; chunks are written every 1 MiB anyway.
+    /// `mcap recover` or a stream reader). Not needed for correctness; chunks are written
+    /// every 1 MiB or [`CHUNK_MESSAGES`] messages anyway.
     pub fn flush(&mut self) -> Result<(), IoError> {
         let mcap = self
             .mcap
             .as_mut()
             .expect("a TrajectoryWriter is only finished by finish or drop");
-        mcap.flush().map_err(|source| IoError::Mcap {
-            path: self.path.clone(),
-            operation: "flushing the current chunk",
-            source,
-        })
+        flush_chunk(mcap, &mut self.in_chunk, &self.path)
     }
 
     /// Writes the last chunk, the summary section and the footer, then syncs the file
@@ -331,10 +337,9 @@ impl TrajectoryWriter {
         // The JSON carries the full step; the sequence keeps its low 32 bits.
         write_message(
             &mut self.mcap,
+            &mut self.in_chunk,
             &self.path,
-            channel_id,
-            step as u32,
-            log_time,
+            header(channel_id, step as u32, log_time),
             data,
             operation,
         )
@@ -344,21 +349,15 @@ impl TrajectoryWriter {
 /// Writes one message on a known channel: the one place that talks to the MCAP writer.
 /// A free function over the two fields it needs, so that a frame encoded into the writer's
 /// own buffer can be passed while that buffer is borrowed.
+/// Closes a chunk after [`CHUNK_MESSAGES`] messages.
 fn write_message(
     mcap: &mut Option<McapWriter>,
+    in_chunk: &mut usize,
     path: &std::path::Path,
-    channel_id: u16,
-    sequence: u32,
-    log_time: u64,
+    header: MessageHeader,
     data: &[u8],
     operation: &'static str,
 ) -> Result<(), IoError> {
-    let header = MessageHeader {
-        channel_id,
-        sequence,
-        log_time,
-        publish_time: log_time,
-    };
     let mcap = mcap
         .as_mut()
         .expect("a TrajectoryWriter is only finished by finish or drop");
@@ -367,7 +366,33 @@ fn write_message(
             path: path.to_owned(),
             operation,
             source,
-        })
+        })?;
+    *in_chunk += 1;
+    if *in_chunk >= CHUNK_MESSAGES {
+        flush_chunk(mcap, in_chunk, path)?;
+    }
+    Ok(())
+}
+
+/// The header of a message on `channel_id`, published at its log time.
+fn header(channel_id: u16, sequence: u32, log_time: u64) -> MessageHeader {
+    MessageHeader {
+        channel_id,
+        sequence,
+        log_time,
+        publish_time: log_time,
+    }
+}
+
+/// Closes, compresses and writes out the current chunk and flushes the file's buffer to the
+/// operating system (a write error, e.g. a full disk, carries the OS error as its source).
+fn flush_chunk(mcap: &mut McapWriter, in_chunk: &mut usize, path: &Path) -> Result<(), IoError> {
+    *in_chunk = 0;
+    mcap.flush().map_err(|source| IoError::Mcap {
+        path: path.to_owned(),
+        operation: "flushing the current chunk",
+        source,
+    })
 }
 
 impl Drop for TrajectoryWriter {

@@ -107,3 +107,19 @@ fn unfinished_file_is_reported_not_misread() {
         .count();
     assert_eq!(messages, 4);
 }
+
+/// A full disk (Linux's /dev/full) is an error with the operating system's reason in its
+/// chain: here already from `create`, whose header, metadata and schema overflow the write
+/// buffer.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_disk_is_an_error_with_the_os_reason() {
+    let err = TrajectoryWriter::create("/dev/full".as_ref(), &common::metadata()).unwrap_err();
+    let mut chain = err.to_string();
+    let mut source = std::error::Error::source(&err);
+    while let Some(cause) = source {
+        chain.push_str(&format!(": {cause}"));
+        source = cause.source();
+    }
+    assert!(chain.contains("No space left on device"), "{chain}");
+}

@@ -136,3 +136,52 @@ fn checker_detects_a_wrong_expectation() {
     );
     assert!(stdout.contains("first frame particle 2 y"), "{stdout}");
 }
+
+/// A writer killed before `finish` (the file copied while it is still open): Python's
+/// stream reader and the mcap crate's recover every message but at most the last
+/// `CHUNK_MESSAGES`, frames and observable rows alike.
+#[test]
+fn a_file_cut_before_finish_gives_back_all_but_the_last_chunk() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let path = common::temp_path("cut_source.mcap");
+    let cut = common::temp_path("cut.mcap");
+    let mut out = TrajectoryWriter::create(&path, &common::metadata()).unwrap();
+    let frames = 300;
+    for frame in 0..frames {
+        let (positions, species, speed) = common::particles(frame, 20);
+        let time = frame as f64;
+        out.write_frame(frame as u64, time, &positions, &species, &speed)
+            .unwrap();
+        out.write_observables(frame as u64, time, &[("kinetic_energy", time)])
+            .unwrap();
+    }
+    std::fs::copy(&path, &cut).unwrap();
+    out.finish().unwrap();
+    let written = 2 * frames;
+    let least = written - (pm_io::CHUNK_MESSAGES - 1);
+
+    let output = Command::new("python3")
+        .arg(root.join("tests/python/recover_mcap.py"))
+        .arg(&cut)
+        .output()
+        .unwrap_or_else(|err| panic!("cannot run python3 ({err}): run `{INSTALL_HINT}`"));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(0), "recover_mcap.py: {stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(report["ended"], "cut", "{report}");
+    let count = |topic: &str| report["messages"][topic].as_u64().unwrap_or(0) as usize;
+    let (frames_back, rows_back) = (count("/particles"), count("/observables"));
+    assert!(
+        frames_back + rows_back >= least && frames_back + rows_back < written,
+        "{frames_back} frames and {rows_back} rows of {written} messages recovered"
+    );
+    assert!(frames_back.abs_diff(rows_back) <= 1, "{report}");
+
+    // The mcap crate's message stream, ignoring the missing end, recovers the same.
+    let bytes = std::fs::read(&cut).unwrap();
+    let stream =
+        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::IgnoreEndMagic.into())
+            .unwrap();
+    let recovered = stream.take_while(Result::is_ok).count();
+    assert_eq!(recovered, frames_back + rows_back);
+}
