@@ -98,9 +98,38 @@ impl<V: Vector> ForceTerm<V> for ManyBodyDpd {
         force: &mut [V],
         need: Need,
     ) -> EnergyVirial {
+        let pairs = pmcore::pair::force_pass(ctx, self.rc.max(self.rd), force, need, self.pair());
+        if need == Need::Forces {
+            return pairs;
+        }
+        let c = self.energy_coefficient(V::DIM);
+        let density_energy: f64 = pmcore::reduce::sum_by_chunks(&self.density, |_, &r| c * r * r);
+        EnergyVirial {
+            energy: pairs.energy + density_energy,
+            virial: pairs.virial,
+        }
+    }
+
+    /// The pair force's share `w_i = (1/2) sum_j r_ij . f_ij` at the densities of the last
+    /// [`ForceTerm::prepare`] (the force is the exact gradient of the energy, all of it in
+    /// the virial, as in [`ForceTerm::add_forces`]).
+    fn add_particle_virials(
+        &self,
+        ctx: &ForceContext<'_, V>,
+        out: &mut [f64],
+    ) -> Result<(), pmcore::NoParticleVirial> {
+        pmcore::pair::virial_pass(ctx, self.rc.max(self.rd), out, self.pair());
+        Ok(())
+    }
+}
+
+impl ManyBodyDpd {
+    /// The pair function of the force pass at the current densities: force on i, the
+    /// pair energy `a rc wc^2 / 2`, and the force again for the virial.
+    fn pair<V: Vector>(&self) -> impl Fn(usize, usize, V, f64) -> (V, f64, V) + Sync + '_ {
         let (a, b, rc, rd) = (self.a, self.b, self.rc, self.rd);
         let rho = &self.density;
-        let pairs = pmcore::pair::force_pass(ctx, rc.max(rd), force, need, |i, j, d, r2| {
+        move |i, j, d, r2| {
             let r = r2.sqrt();
             let wc = (1.0 - r / rc).max(0.0);
             let wd = (1.0 - r / rd).max(0.0);
@@ -109,15 +138,6 @@ impl<V: Vector> ForceTerm<V> for ManyBodyDpd {
             let fr = if r > 0.0 { f / r } else { 0.0 };
             let f = d * fr;
             (f, 0.5 * a * rc * wc * wc, f)
-        });
-        if need == Need::Forces {
-            return pairs;
-        }
-        let c = self.energy_coefficient(V::DIM);
-        let density_energy: f64 = pmcore::reduce::sum_by_chunks(rho, |_, &r| c * r * r);
-        EnergyVirial {
-            energy: pairs.energy + density_energy,
-            virial: pairs.virial,
         }
     }
 }

@@ -152,30 +152,74 @@ impl<V: Vector> ForceTerm<V> for Dpd {
         let step = ctx.clock.step;
         let inv_sqrt_dt = 1.0 / ctx.clock.dt.sqrt();
         let random = ctx.random;
-        let table = &self.table;
-        let rc = self.max_rc;
+        let (table, rc) = (&self.table, self.max_rc);
         // Forces (and, when asked, the conservative energy and virial) of one pair.
         let pair = |i: usize, j: usize, d: V, r2: f64| -> (V, f64, V) {
-            let q = table.get(sp[i], sp[j]);
-            // The random number is the expensive part: test the range first.
-            if r2 >= q.rc2 || r2 == 0.0 {
+            // The random number is the expensive part: the range is tested first.
+            let Some(c) = conservative(table, sp[i], sp[j], d, r2) else {
                 return (V::ZERO, 0.0, V::ZERO);
-            }
-            let r = r2.sqrt();
-            let e = d * (1.0 / r);
-            let w = 1.0 - r * q.inv_rc;
-            let fc = q.a * w;
+            };
+            let q = c.params;
             // A pair without friction (a conservative-only scene, e.g. under Lowe-Andersen)
             // draws no random number.
             let f = if q.gamma == 0.0 {
-                fc
+                c.fc
             } else {
                 let theta = normal(&mut random.pair(streams::DPD_PAIR, step, id[i], id[j]));
-                let fd = -q.gamma * w * w * e.dot(vel[i] - vel[j]);
-                fc + fd + q.sigma * w * theta * inv_sqrt_dt
+                let fd = -q.gamma * c.w * c.w * c.e.dot(vel[i] - vel[j]);
+                c.fc + fd + q.sigma * c.w * theta * inv_sqrt_dt
             };
-            (e * f, q.half_a_rc * w * w, e * fc)
+            (c.e * f, q.half_a_rc * c.w * c.w, c.e * c.fc)
         };
         pmcore::pair::force_pass(ctx, rc, force, need, pair)
     }
+
+    /// The conservative force's share, `w_i = (1/2) sum_j a (1 - r/rc) r`: the part of the
+    /// virial [`ForceTerm::add_forces`] returns (the dissipative and random forces average to
+    /// no pressure at equilibrium and are left out of it; no random number is drawn).
+    fn add_particle_virials(
+        &self,
+        ctx: &ForceContext<'_, V>,
+        out: &mut [f64],
+    ) -> Result<(), pmcore::NoParticleVirial> {
+        let (table, sp) = (&self.table, &ctx.particles.species);
+        pmcore::pair::virial_pass(ctx, self.max_rc, out, |i, j, d, r2| {
+            let fw = conservative(table, sp[i], sp[j], d, r2).map_or(V::ZERO, |c| c.e * c.fc);
+            (V::ZERO, 0.0, fw)
+        });
+        Ok(())
+    }
+}
+
+/// The conservative part of a DPD pair inside its cutoff: the unit vector `e = d / r`, the
+/// weight `w = 1 - r / rc`, `F^C = a w`, and the pair's parameters.
+struct Conservative<'a, V> {
+    params: &'a Prepared,
+    e: V,
+    w: f64,
+    fc: f64,
+}
+
+/// [`Conservative`] of species `si`, `sj` at separation `d` (`r2 = |d|^2`); `None` at and
+/// beyond the cutoff and for coincident particles (no direction).
+#[inline(always)]
+fn conservative<V: Vector>(
+    table: &PairTable<Prepared>,
+    si: u16,
+    sj: u16,
+    d: V,
+    r2: f64,
+) -> Option<Conservative<'_, V>> {
+    let q = table.get(si, sj);
+    if r2 >= q.rc2 || r2 == 0.0 {
+        return None;
+    }
+    let r = r2.sqrt();
+    let w = 1.0 - r * q.inv_rc;
+    Some(Conservative {
+        params: q,
+        e: d * (1.0 / r),
+        w,
+        fc: q.a * w,
+    })
 }

@@ -258,6 +258,49 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
             virial: pairs.virial,
         }
     }
+    /// The symmetric pressure term's exact pair virial (physics.md section 7, eq. 21),
+    /// `w_i = (1/2) sum_j r . f = -(1/2) sum_j w_i w_j (P_i / s_i^2 + P_j / s_j^2) r W'(r)`
+    /// at the pressures of the last [`ForceTerm::prepare`]; the Morris viscosity, a
+    /// dissipative stress like DPD's, is left out (it is part of the virial
+    /// [`ForceTerm::add_forces`] returns: the two agree for `mu = 0`). (Not
+    /// `D P_i m_i / rho_i`, the value in a uniform continuum, where `sum_j m_j r W'(r) =
+    /// -D rho`: in a thermal, disordered SPH liquid that reads the pressure twice too high,
+    /// 0.43 against the exact virial's 0.21 at density 1.69, kT 0.1.)
+    fn add_particle_virials(
+        &self,
+        ctx: &ForceContext<'_, V>,
+        out: &mut [f64],
+    ) -> Result<(), pmcore::NoParticleVirial> {
+        let (k, coeff) = (&self.kernel, &self.coeff[..]);
+        pmcore::pair::virial_pass_batched(ctx, k.support(), out, PressurePairs { k, coeff });
+        Ok(())
+    }
+}
+
+/// The pressure term alone of a batch of pairs ([`pair_force`] at zero relative velocity).
+struct PressurePairs<'a> {
+    k: &'a Kernel,
+    coeff: &'a [Coefficients],
+}
+
+impl BatchForce for PressurePairs<'_> {
+    #[inline(always)]
+    fn forces(&self, i: usize, b: &PairBatch) -> BatchForces {
+        let at_rest = [F64x4::ZERO; 3];
+        let f = pair_force(
+            self.k,
+            &self.coeff[i].splat(),
+            &Coefficients::gather(self.coeff, &b.j),
+            b.d,
+            b.r2,
+            at_rest,
+        );
+        BatchForces {
+            f,
+            u: F64x4::ZERO,
+            fw: f,
+        }
+    }
 }
 
 /// The pressure and viscous forces of a batch of pairs without walls (the hot path).

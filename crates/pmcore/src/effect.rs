@@ -5,6 +5,7 @@
 use crate::accum::Accum;
 use crate::bonds::Bonds;
 use crate::neighbours::NeighbourList;
+use crate::particle_virial::NoParticleVirial;
 use crate::particles::Particles;
 use crate::random::RandomSource;
 use crate::simbox::SimBox;
@@ -131,6 +132,24 @@ pub trait ForceTerm<V: Vector>: Send {
     /// Whether the term conserves total momentum (pair forces do; a body force does not).
     fn conserves_momentum(&self) -> bool {
         true
+    }
+    /// Adds each particle's share of this term's pair virial to `out` (by slot):
+    /// `w_i = (1/2) sum_j r_ij . f_ij`, the trace of `(1/2) sum_j r_ij (x) f_ij`, so that
+    /// `sum_i w_i` is the trace of the [`Virial`] the term returns (the pair part of the
+    /// pressure, physics.md eq. 12; Irving-Kirkwood's per-particle split). The force is the
+    /// part that enters that virial, the reversible one: DPD's conservative force, SPH's
+    /// pressure term without the viscosity. Called at a step boundary, after the force
+    /// evaluation at the same positions (the term's [`ForceTerm::prepare`] state is that of
+    /// the current slots); it changes no state and draws no random number. A term that
+    /// cannot say returns [`NoParticleVirial`] naming itself (the default).
+    fn add_particle_virials(
+        &self,
+        _ctx: &ForceContext<'_, V>,
+        _out: &mut [f64],
+    ) -> Result<(), NoParticleVirial> {
+        Err(NoParticleVirial {
+            term: self.name().to_owned(),
+        })
     }
 }
 

@@ -6,6 +6,7 @@ use crate::effect::{EnergyVirial, ForceContext, ForceTerm, Need, Virial};
 use crate::error::CoreError;
 use crate::lanes::{F64x4, LANES, lanes, vector_of};
 use crate::neighbours::{BatchFn, Lanes, PairBatch};
+use crate::particle_virial::NoParticleVirial;
 use crate::vector::Vector;
 
 /// A central pair potential `u(r)` between species, evaluated from `r^2`.
@@ -169,6 +170,23 @@ impl<V: Vector, K: PairKernel> ForceTerm<V> for PairTerm<K> {
             }
         }
     }
+
+    /// `w_i = (1/2) sum_j (-u'(r)/r) r^2` through the same lane forms as the forces.
+    fn add_particle_virials(
+        &self,
+        ctx: &ForceContext<'_, V>,
+        out: &mut [f64],
+    ) -> Result<(), NoParticleVirial> {
+        let (species, kernel) = (&ctx.particles.species[..], &self.kernel);
+        assert_eq!(
+            species.len(),
+            ctx.particles.pos.len(),
+            "one species per particle"
+        );
+        let lanes = KernelLanes::<K, false> { kernel, species };
+        virial_pass_batched(ctx, kernel.max_cutoff(), out, lanes);
+        Ok(())
+    }
 }
 
 /// A [`PairKernel`] over the lanes of a batch: `f = (-u'(r)/r) d` on i, the whole force in
@@ -219,6 +237,51 @@ where
         _v: std::marker::PhantomData,
     };
     force_pass_batched(ctx, range, force, need, lane_by_lane)
+}
+
+/// Each particle's share of a pair force's virial, added to `out` by slot:
+/// `w_i += (1/2) r_ij . f_ij` and the same to `w_j` for every pair inside `range`, with
+/// `f_ij` the virial part of what `pair` returns (the third value, as in [`force_pass`]).
+/// Summed over the particles it is the trace of the virial [`force_pass`] returns, to
+/// round-off. The per-particle virial of [`ForceTerm::add_particle_virials`].
+pub fn virial_pass<V, F>(ctx: &ForceContext<'_, V>, range: f64, out: &mut [f64], pair: F)
+where
+    V: Vector,
+    F: Fn(usize, usize, V, f64) -> (V, f64, V) + Sync,
+{
+    let lane_by_lane = ScalarForce {
+        pair,
+        _v: std::marker::PhantomData,
+    };
+    virial_pass_batched(ctx, range, out, lane_by_lane);
+}
+
+/// [`virial_pass`] for a pair force over lanes ([`force_pass_batched`]'s `BatchForce`).
+pub fn virial_pass_batched<V, F>(ctx: &ForceContext<'_, V>, range: f64, out: &mut [f64], pair: F)
+where
+    V: Vector,
+    F: BatchForce,
+{
+    let list = ctx
+        .neighbours
+        .expect("a pair term always gets a neighbour list");
+    let split = VirialSplit { pair: &pair };
+    list.for_each_batch(&ctx.particles.pos, ctx.bx, range * range, out, split);
+}
+
+/// The batch function of [`virial_pass_batched`]: half of `d . f_virial` to i and to j.
+struct VirialSplit<'a, F> {
+    pair: &'a F,
+}
+
+impl<F: BatchForce> BatchFn<f64, ()> for VirialSplit<'_, F> {
+    #[inline(always)]
+    fn eval(&self, i: usize, b: &PairBatch) -> Lanes<f64, ()> {
+        let fw = self.pair.forces(i, b).fw;
+        let dot = b.d[0] * fw[0] + b.d[1] * fw[1] + b.d[2] * fw[2];
+        let half = lanes(dot * b.inside * F64x4::splat(0.5));
+        (half, half, [(); LANES])
+    }
 }
 
 /// A scalar pair force as a [`BatchForce`]: called for each real pair of a batch.

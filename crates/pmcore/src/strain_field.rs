@@ -106,6 +106,16 @@ impl<V: Vector> ForceTerm<V> for StrainField {
         }
     }
 
+    /// None: a one-body field has no pair virial (its [`EnergyVirial`] virial is 0), so the
+    /// region pressures while it acts are those of the pair forces alone.
+    fn add_particle_virials(
+        &self,
+        _ctx: &ForceContext<'_, V>,
+        _out: &mut [f64],
+    ) -> Result<(), crate::NoParticleVirial> {
+        Ok(())
+    }
+
     fn conserves_momentum(&self) -> bool {
         true
     }
