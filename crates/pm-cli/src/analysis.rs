@@ -9,13 +9,13 @@ mod slab;
 use crate::build::species_index;
 use crate::laplace::Laplace;
 use crate::scenario::{AnalysisSpec, Scenario};
-use crate::stats::Estimate;
-use pmcore::drop_shape::{axis_deformation, deformation, ringing_period as period_of};
-use pmcore::droplet::{Droplet, largest_droplet};
-use pmcore::{Observables, Particles, SimBox, Vector};
+use pm_analysis::Estimate;
+use pm_analysis::drop_shape::{axis_deformation, deformation, ringing_period as period_of};
+use pm_analysis::droplet::{Droplet, largest_droplet};
+use pmcore::{NoParticleVirial, Observables, ParticleVirialTap, Particles, Scene, SimBox, Vector};
 use std::collections::BTreeMap;
 
-/// The largest droplet of some species (`pmcore::droplet`).
+/// The largest droplet of some species (`pm_analysis::droplet`).
 struct DropletAnalysis {
     link: f64,
     threshold: Option<f64>,
@@ -31,11 +31,16 @@ pub struct Analyses {
     pores: Vec<pore::PoreAnalysis>,
     channels: Vec<channel::ChannelFlowAnalysis>,
     slabs: Vec<slab::SlabAnalysis>,
+    /// The scene's virial shares, when some analysis needs them.
+    tap: Option<ParticleVirialTap>,
 }
 
 impl Analyses {
-    /// The analyses a (validated) scenario lists.
-    pub fn of<V: Vector>(s: &Scenario) -> Self {
+    /// The analyses a (validated) scenario lists, for its built `scene`. A Laplace analysis
+    /// installs a virial tap on the scene's terms (`pmcore::ParticleVirialTap`), which
+    /// refuses a term that does not report its virial per particle.
+    pub fn of<V: Vector>(s: &Scenario, scene: &mut Scene<V>) -> Result<Self, NoParticleVirial> {
+        let mut tap = None;
         let mut droplets = Vec::new();
         let mut pores = Vec::new();
         let mut channels = Vec::new();
@@ -56,7 +61,15 @@ impl Analyses {
                         link: *link,
                         threshold: *threshold,
                         analysed,
-                        laplace: laplace.then(|| Laplace::of::<V>(s)),
+                        laplace: match (laplace, &tap) {
+                            (false, _) => None,
+                            (true, Some(t)) => Some(Laplace::of::<V>(s, ParticleVirialTap::clone(t))),
+                            (true, None) => {
+                                let t = ParticleVirialTap::install(scene)?;
+                                tap = Some(t.clone());
+                                Some(Laplace::of::<V>(s, t))
+                            }
+                        },
                     });
                 }
                 AnalysisSpec::PoreLiquid {
@@ -72,11 +85,21 @@ impl Analyses {
                 } => slabs.push(slab::SlabAnalysis::new::<V>(s, *normal, *margin, species)),
             }
         }
-        Self {
+        Ok(Self {
             droplets,
             pores,
             channels,
             slabs,
+            tap,
+        })
+    }
+
+    /// Records the virial shares of `scene` now, for a caller that steps the scene itself
+    /// and measures at a step no observer was due at (an observer's samples are recorded by
+    /// the force evaluation). Nothing to do without a Laplace analysis.
+    pub fn refresh<V: Vector>(&self, scene: &Scene<V>) {
+        if let Some(t) = &self.tap {
+            t.refresh(scene).expect("checked when the tap was installed");
         }
     }
 
@@ -124,8 +147,9 @@ impl Analyses {
                 let v = drop
                     .as_ref()
                     .map(|drop| laplace.measure(p, bx, drop, d.link, include));
-                let value =
-                    |f: fn(&crate::laplace::LaplaceValues) -> f64| v.as_ref().map_or(f64::NAN, f);
+                let value = |f: fn(&pm_analysis::laplace::LaplaceValues) -> f64| {
+                    v.as_ref().map_or(f64::NAN, |(v, _)| f(v))
+                };
                 out.extend([
                     ("pressure_inside", value(|v| v.inside)),
                     ("pressure_outside", value(|v| v.outside)),
@@ -134,7 +158,7 @@ impl Analyses {
                 if laplace.has_eos() {
                     out.push((
                         "pressure_inside_eos",
-                        v.as_ref().and_then(|v| v.inside_eos).unwrap_or(f64::NAN),
+                        v.as_ref().and_then(|(_, eos)| *eos).unwrap_or(f64::NAN),
                     ));
                 }
             }
@@ -163,7 +187,7 @@ impl Analyses {
 }
 
 /// Crossing intervals scattering by more than this fraction of their mean are not a ringing
-/// mode (`pmcore::drop_shape::Period::interval_scatter`, crossings closer than two samples
+/// mode (`pm_analysis::drop_shape::Period::interval_scatter`, crossings closer than two samples
 /// merged). Measured: the fig. 9 SPH drop's clear ringing 0.21 (its first, large-amplitude
 /// half period is longer); a damped oscillator driven by white noise (simulated, 4000
 /// crossings) 0.21, 0.37, 0.51, 0.66 at quality factors 20, 5, 2, 1; an Ornstein-Uhlenbeck
@@ -178,7 +202,7 @@ pub const SAMPLES_PER_PERIOD: f64 = 8.0;
 /// `droplet_crossing_scatter` and `droplet_period`: the zero crossings of
 /// `droplet_deformation_x` about its mean over the production samples (taken every
 /// `interval` time units), fitted as `t_k = t_0 + k T / 2`
-/// (`pmcore::drop_shape::ringing_period`). The scatter of the intervals between crossings
+/// (`pm_analysis::drop_shape::ringing_period`). The scatter of the intervals between crossings
 /// (error: `s / sqrt(2 (n - 1))`, a normal sample's, over the `n - 1` intervals) tells a
 /// ringing mode from noise; the period, with the fit's standard error (`samples` counts the
 /// crossings), is given only when the scatter is below [`RINGING_SCATTER`] and the period

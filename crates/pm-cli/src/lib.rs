@@ -9,7 +9,6 @@ pub mod build;
 pub mod eos_pressure;
 pub mod laplace;
 pub mod load;
-pub mod mobility;
 pub mod picture;
 pub mod plot;
 pub mod probes;
@@ -17,7 +16,6 @@ pub mod render;
 pub mod ringing;
 pub mod run;
 pub mod scenario;
-pub mod stats;
 pub mod summary;
 pub mod trajectory_meta;
 
@@ -27,6 +25,8 @@ pub use summary::{Status, Summary};
 /// The core and the SPH engine, for xtask's sweeps, which step scenes themselves and compare
 /// particle states with analytic references (`pm_sph::channel_flow`).
 pub use {pm_sph, pmcore};
+/// The analyses the summaries report (`pm-analysis`), under their former paths.
+pub use pm_analysis::{mobility, stats};
 
 /// The built-in demo run by `pm-cli run` without a scenario: a small 2D Lennard-Jones
 /// liquid with a Nose-Hoover thermostat.

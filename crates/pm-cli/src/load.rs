@@ -505,7 +505,7 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             link,
             threshold,
             species,
-            laplace,
+            laplace: _,
         } = a
         else {
             match a {
@@ -528,15 +528,6 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
         }
         for sp in species {
             known(sp, &["analysis", "Droplet", "species"])?;
-        }
-        if *laplace {
-            for inter in &s.interactions {
-                require(
-                    crate::laplace::supported(inter),
-                    &["analysis", "Droplet", "laplace"],
-                    "the Laplace pressures know the virial of KernelAttraction, SphPairwise, SphVdwAttraction, Sph and Dpd only; this scenario has another interaction",
-                )?;
-            }
         }
     }
     validate_bonds(s)?;

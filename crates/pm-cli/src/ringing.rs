@@ -39,6 +39,13 @@ pub enum RingingError {
         #[source]
         source: BuildError,
     },
+    /// A Laplace analysis on a scene with a term that does not report its virial shares.
+    #[error("seed {seed}: {source}")]
+    Virial {
+        seed: u64,
+        #[source]
+        source: pmcore::NoParticleVirial,
+    },
     /// A run stopped early.
     #[error("seed {seed}: {source}")]
     Step {
@@ -87,9 +94,10 @@ pub fn drop_run(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
 fn drop_run_in<V: Vector>(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
     let mut s = loaded.scenario.clone();
     s.seed = seed;
-    let analyses = Analyses::of::<V>(&s);
     let mut scene: Scene<V> =
         build_scene(&s).map_err(|source| RingingError::Build { seed, source })?;
+    let analyses = Analyses::of::<V>(&s, &mut scene)
+        .map_err(|source| RingingError::Virial { seed, source })?;
     let mut out = DropRun::default();
     let step_err = |source| RingingError::Step { seed, source };
     scene.observe_now().map_err(step_err)?;
@@ -100,6 +108,7 @@ fn drop_run_in<V: Vector>(loaded: &Loaded, seed: u64) -> Result<DropRun, Ringing
             continue;
         }
         let t = scene.time();
+        analyses.refresh(&scene);
         let values = analyses.measure(scene.particles(), &scene.system.bx, t);
         let get = |name: &str| {
             values
@@ -390,7 +399,7 @@ impl Ringing {
 /// assert!((t - 2.0 * std::f64::consts::PI * (489.0 * 9.6 / (std::f64::consts::PI * 6.0 * 2.28)).sqrt()).abs() < 1e-12);
 /// ```
 pub fn capillary_period(dimension: usize, size: f64, mass: f64, radius: f64, tension: f64) -> f64 {
-    let rho = size * mass / pmcore::droplet::ball_volume(dimension, radius);
+    let rho = size * mass / pm_analysis::droplet::ball_volume(dimension, radius);
     let k = if dimension == 2 { 6.0 } else { 8.0 };
     2.0 * PI * (rho * radius.powi(3) / (k * tension)).sqrt()
 }

@@ -4,9 +4,10 @@
 use crate::analysis::Analyses;
 use crate::build::{BuildError, build_scene_with_probes};
 use crate::load::Loaded;
-use crate::mobility;
+use pm_analysis::diffusion::{diffusion, positions_by_id as by_id};
+use pm_analysis::mobility;
 use crate::probes::Probes;
-use crate::stats::estimate;
+use pm_analysis::{Estimate, estimate};
 use crate::summary::{Status, Summary};
 use crate::trajectory_meta;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -53,6 +54,10 @@ pub enum RunFailure {
         threads: usize,
         source: rayon::ThreadPoolBuildError,
     },
+    /// An analysis cannot be taken on this scene (a Laplace analysis with a force term that
+    /// does not report its virial per particle).
+    #[error(transparent)]
+    Analysis(#[from] pmcore::NoParticleVirial),
     /// The trajectory file could not be created or finished.
     #[error(transparent)]
     Output(#[from] pm_io::IoError),
@@ -177,38 +182,6 @@ impl<V: Vector> Observer<V> for FramesToMcap<V> {
     }
 }
 
-/// Positions ordered by particle id (unwrapped: the core never wraps them).
-fn by_id<V: Vector>(p: &Particles<V>) -> Vec<V> {
-    p.slots_by_id().iter().map(|&s| p.pos[s as usize]).collect()
-}
-
-/// `D = MSD / (2 d t)` over the mobile particles, with the error from their spread.
-/// `start` holds the initial positions by particle id.
-fn diffusion<V: Vector>(start: &[V], p: &Particles<V>, t: f64) -> Option<crate::stats::Estimate> {
-    if t <= 0.0 {
-        return None;
-    }
-    let (mut n, mut sum, mut sum2) = (0usize, 0.0, 0.0);
-    for slot in (0..p.len()).filter(|&s| !p.frozen[s]) {
-        let d = (p.pos[slot] - start[p.id[slot] as usize]).norm2() / (2.0 * V::DIM as f64 * t);
-        n += 1;
-        sum += d;
-        sum2 += d * d;
-    }
-    if n < 2 {
-        return None;
-    }
-    let mean = sum / n as f64;
-    let var = (sum2 / n as f64 - mean * mean).max(0.0) * n as f64 / (n - 1) as f64;
-    Some(crate::stats::Estimate {
-        mean,
-        stderr: (var / n as f64).sqrt(),
-        samples: n,
-        // Particles, not a time series: independent samples.
-        error_converged: true,
-    })
-}
-
 /// Runs a validated scenario and returns its summary (also when the run stopped early:
 /// then its status says why, and the trajectory holds everything up to the stop).
 pub fn run(loaded: &Loaded, opts: &RunOptions) -> Result<Summary, RunFailure> {
@@ -278,13 +251,14 @@ fn run_in<V: Vector>(
         }));
     }
 
+    let analyses = Analyses::of::<V>(s, &mut scene)?;
     scene.add_observer(Box::new(SampleObserver {
         every: s.run.sample_every,
         from_step: equilibration,
         // Per mobile particle: frozen wall particles carry no kinetic energy.
         n: scene.particles().mobile_count() as f64,
         samples: samples.clone(),
-        analyses: Analyses::of::<V>(s),
+        analyses,
         bx: scene.system.bx,
         writer: writer.clone(),
         reference: None,
@@ -346,7 +320,7 @@ fn run_in<V: Vector>(
         w.finish()?;
     }
     let samples = samples.lock().expect("statistics lock");
-    let mut observables: BTreeMap<String, crate::stats::Estimate> = samples
+    let mut observables: BTreeMap<String, Estimate> = samples
         .iter()
         .map(|(k, v)| (k.clone(), estimate(v)))
         .collect();

@@ -1,8 +1,8 @@
 //! The summary of a run: statistics of every observable over the production part, cost,
 //! and how the run ended. Printed for people, written as JSON for scripts.
 
-use crate::mobility::Mobility;
-use crate::stats::Estimate;
+use pm_analysis::Estimate;
+use pm_analysis::mobility::Mobility;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -51,7 +51,7 @@ pub struct Summary {
     /// `D = <|r(t) - r(0)|^2> / (2 d t)`, with the standard error from the spread over
     /// particles (meaningful for diffusing particles at times well past the velocity
     /// relaxation time).
-    pub diffusion: Option<crate::stats::Estimate>,
+    pub diffusion: Option<Estimate>,
     /// Whether the particles still move like a fluid's (Kirkwood-Alder check, `mobility`).
     pub mobility: Option<Mobility>,
     /// What the bonds did, in a scene with bonds.

@@ -93,7 +93,7 @@ fn the_normalised_drop_is_nearly_arrested_and_stiffer_than_a_liquid() {
     let loaded = load_str(SCENARIO, "dpd_drop").unwrap();
     let s = &loaded.scenario;
     let mut scene = build_scene::<DVec3>(s).unwrap();
-    let analyses = Analyses::of::<DVec3>(s);
+    let analyses = Analyses::of::<DVec3>(s, &mut scene).unwrap();
     let (mut late_deformation, mut radius, mut density, mut tension) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut reference: Option<(Vec<DVec3>, DVec3)> = None;
@@ -103,6 +103,7 @@ fn the_normalised_drop_is_nearly_arrested_and_stiffer_than_a_liquid() {
         if step % 20 != 0 || step < 1000 {
             continue;
         }
+        analyses.refresh(&scene);
         let m = analyses.measure(scene.particles(), &scene.system.bx, scene.time());
         let get = |name: &str| m.iter().find(|(n, _)| *n == name).unwrap().1;
         radius.push(get("droplet_radius"));

@@ -6,7 +6,7 @@
 use pm_cli::build::build_scene;
 use pm_cli::load_file;
 use pm_cli::scenario::{InteractionSpec, Scenario};
-use pmcore::droplet::largest_droplet;
+use pm_analysis::droplet::largest_droplet;
 use pmcore::{DVec2, Observables, Observer, ObserverError, Particles, SimBox};
 use std::path::Path;
 use std::sync::{Arc, Mutex};

@@ -33,7 +33,7 @@ fn track(name: &str, seed_offset: u64, equilibration: u64, blocks: usize, block:
     loaded.scenario.seed += seed_offset;
     let s = &loaded.scenario;
     let (mut scene, probes) = build_scene_with_probes::<DVec2>(s).unwrap();
-    let analyses = Analyses::of::<DVec2>(s);
+    let analyses = Analyses::of::<DVec2>(s, &mut scene).unwrap();
     let value = |named: &[(&'static str, f64)], key: &str| {
         named
             .iter()
@@ -127,7 +127,7 @@ fn branch_track(
     block: u64,
 ) -> Branch {
     let (mut scene, _) = build_scene_with_probes::<DVec2>(s).unwrap();
-    let analyses = Analyses::of::<DVec2>(s);
+    let analyses = Analyses::of::<DVec2>(s, &mut scene).unwrap();
     for _ in 0..equilibration {
         scene.step().unwrap();
     }

@@ -8,7 +8,7 @@ mod common;
 
 use common::{gradient_error, particles, perturbed_fluid, scene, sph};
 use pm_sph::{DensityForm, PairwiseForce, PairwiseStrength, SphSpecies, VanDerWaals};
-use pmcore::droplet::largest_droplet;
+use pm_analysis::droplet::largest_droplet;
 use pmcore::{DVec2, DVec3, ForceTerm, KernelKind, PairTerm, SimBox, Vector};
 
 fn pairwise(n_species: usize) -> PairTerm<PairwiseForce> {

@@ -14,8 +14,6 @@ pub mod bonded;
 pub mod bonds;
 pub mod cosine_force;
 pub mod deform;
-pub mod drop_shape;
-pub mod droplet;
 pub mod effect;
 pub mod error;
 pub mod fragments;

@@ -11,7 +11,6 @@
 //!   that changes no state, so the trajectory is bitwise that of the bare scene.
 
 use crate::effect::{EnergyVirial, ForceContext, ForceTerm, Need};
-use crate::particles::Particles;
 use crate::scene::Scene;
 use crate::vector::Vector;
 use std::sync::{Arc, Mutex, PoisonError};
@@ -91,6 +90,15 @@ impl ParticleVirialTap {
         Ok(tap)
     }
 
+    /// Records the shares of `scene` now ([`Scene::particle_virials`]): for a caller that
+    /// steps the scene itself and measures at steps no observer was due at (which the
+    /// wrapped terms do not record).
+    pub fn refresh<V: Vector>(&self, scene: &Scene<V>) -> Result<(), NoParticleVirial> {
+        let shares = scene.particle_virials()?;
+        *self.shares.lock().unwrap_or_else(PoisonError::into_inner) = shares;
+        Ok(())
+    }
+
     /// The shares of the last observed evaluation, by slot (the slots of the particles an
     /// observer is handed at that step).
     pub fn shares(&self) -> Vec<f64> {
@@ -98,24 +106,6 @@ impl ParticleVirialTap {
             .lock()
             .unwrap_or_else(PoisonError::into_inner)
             .clone()
-    }
-
-    /// The region pressure of the particles where `inside(slot)` holds, in a region of
-    /// `volume`: `P = sum_{i in region} (m_i v_i^2 + w_i) / (D V)` (physics.md eq. 12
-    /// restricted to the region), with `w_i` the [`ParticleVirialTap::shares`].
-    pub fn region_pressure<V: Vector>(
-        &self,
-        particles: &Particles<V>,
-        volume: f64,
-        inside: impl Fn(usize) -> bool,
-    ) -> f64 {
-        let shares = self.shares.lock().unwrap_or_else(PoisonError::into_inner);
-        let sum: f64 = (0..particles.len())
-            .filter(|&i| inside(i))
-            .map(|i| particles.mass(i) * particles.vel[i].norm2() + shares[i])
-            // From +0: an empty region (a drop in vacuum) has pressure 0, not `-0`.
-            .fold(0.0, |a, b| a + b);
-        sum / (V::DIM as f64 * volume)
     }
 }
 

@@ -18,12 +18,8 @@
 //!    left (reported only when the ball of radius `R + 2 l` fits in the periodic box, so the
 //!    region is well defined).
 
-use crate::error::CoreError;
-use crate::fragments::Fragments;
-use crate::neighbours::NeighbourList;
-use crate::particles::Particles;
-use crate::simbox::SimBox;
-use crate::vector::Vector;
+use pmcore::fragments::Fragments;
+use pmcore::{CoreError, NeighbourList, Particles, SimBox, Vector};
 use std::f64::consts::PI;
 
 /// Volume of a D-ball of radius `r` (area of a disc in 2D).

@@ -1,10 +1,10 @@
 //! Mean and standard error of a correlated time series by block averaging (Flyvbjerg and
 //! Petersen 1989), with a check that the blocking error has reached its plateau.
 
-use serde::Serialize;
 
 /// Mean, standard error and sample count of one observable.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Estimate {
     /// Sample mean.
     pub mean: f64,

@@ -12,14 +12,7 @@
 //!   x, `sqrt(S_xx)`, and across it (`sqrt(S_yy)` in 2D, `sqrt((S_yy + S_zz) / 2)` in 3D),
 //!   positive when the drop is long along x; it oscillates at the mode's own frequency, and
 //!   its zero crossings give the period ([`ringing_period`]).
-//! - Laplace law: `P_in - P_out = gamma (D - 1) / R`, so `gamma = R (P_in - P_out)` in 2D and
-//!   `R (P_in - P_out) / 2` in 3D ([`laplace_tension`]), with the pressures of a ball inside
-//!   the drop and of the region far outside it from the virial per particle
-//!   ([`region_pressure`]).
-
-use crate::particles::Particles;
-use crate::simbox::SimBox;
-use crate::vector::Vector;
+//! - The Laplace tension of the drop: [`crate::laplace`].
 
 /// Eigenvalues of the symmetric gyration tensor `s = [xx, yy, zz, xy, xz, yz]`, largest
 /// first; in 2D only the first two are meaningful (the third is `s_zz = 0`).
@@ -57,7 +50,7 @@ fn ratio(x: f64, y: f64) -> f64 {
 /// in `[0, 1)`.
 ///
 /// ```
-/// use pmcore::drop_shape::deformation;
+/// use pm_analysis::drop_shape::deformation;
 /// // An ellipse of semi-axes 2 and 1 rotated by 30 degrees: S = R diag(4, 1)/4 R^T.
 /// let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
 /// let g = [(4.0 * c * c + s * s) / 4.0, (4.0 * s * s + c * c) / 4.0, 0.0, 3.0 * c * s / 4.0, 0.0, 0.0];
@@ -73,46 +66,6 @@ pub fn deformation(s: [f64; 6], dim: usize) -> f64 {
 pub fn axis_deformation(s: [f64; 6], dim: usize) -> f64 {
     let across = if dim < 3 { s[1] } else { 0.5 * (s[1] + s[2]) };
     ratio(s[0].max(0.0).sqrt(), across.max(0.0).sqrt())
-}
-
-/// `gamma` from the Laplace law `P_in - P_out = gamma (D - 1) / R` (2D: `R dP`; 3D: `R dP / 2`).
-pub fn laplace_tension(dim: usize, radius: f64, p_in: f64, p_out: f64) -> f64 {
-    radius * (p_in - p_out) / (dim as f64 - 1.0)
-}
-
-/// The virial pressure of the particles in a region (physics.md eq. 12 restricted to it):
-/// `P = sum_{i in region} (m_i v_i^2 + w_i) / (D V)`, with `w_i` the particle's share of the
-/// virial (half of `r_ij . f_ij` of each of its pairs, or for SPH `D P_i m_i / rho_i`) and
-/// `V` the region's volume. `inside(slot)` says which particles are in it.
-pub fn region_pressure<V: Vector>(
-    particles: &Particles<V>,
-    virial: &[f64],
-    volume: f64,
-    inside: impl Fn(usize) -> bool,
-) -> f64 {
-    let sum: f64 = (0..particles.len())
-        .filter(|&i| inside(i))
-        .map(|i| particles.mass(i) * particles.vel[i].norm2() + virial[i])
-        // From +0: an empty region (a drop in vacuum) has pressure 0, not `-0` (`sum`'s start).
-        .fold(0.0, |a, b| a + b);
-    sum / (V::DIM as f64 * volume)
-}
-
-/// The per-particle virial `w_i = (1/2) sum_j r_ij . f_ij` of a central pair force, with
-/// `pair_virial(i, j, r^2) = r_ij . f_ij` (0 beyond `range`), summed over a neighbour list
-/// built for `pos` with a cutoff of at least `range` (the deterministic pair loop).
-pub fn pair_virials<V: Vector>(
-    list: &crate::neighbours::NeighbourList<V>,
-    pos: &[V],
-    bx: &SimBox<V>,
-    range: f64,
-    pair_virial: impl Fn(usize, usize, f64) -> f64 + Sync,
-    out: &mut Vec<f64>,
-) {
-    list.for_each_pair(pos, bx, range * range, out, |i, j, _, r2| {
-        let w = 0.5 * pair_virial(i, j, r2);
-        (w, w, ())
-    });
 }
 
 /// The period of a ringing signal and its standard error.
@@ -139,7 +92,7 @@ pub struct Period {
 /// noise riding on a crossing and are dropped (give 0 for a smooth signal).
 ///
 /// ```
-/// use pmcore::drop_shape::ringing_period;
+/// use pm_analysis::drop_shape::ringing_period;
 /// let t: Vec<f64> = (0..400).map(|k| 0.1 * k as f64).collect();
 /// let y: Vec<f64> = t.iter().map(|t| (-0.05 * t).exp() * (2.0 * std::f64::consts::PI * t / 7.0).cos()).collect();
 /// let p = ringing_period(&t, &y, 0.0, 0.0).unwrap();

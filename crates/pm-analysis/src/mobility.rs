@@ -11,7 +11,6 @@
 //! (`spacing = (V / N)^(1/D)`).
 
 use pmcore::{Particles, Vector};
-use serde::Serialize;
 
 /// `MSD(end) / MSD(middle)` below this is "not growing": halfway between a plateau (1) and
 /// diffusion (2); ballistic motion gives 4.
@@ -20,7 +19,8 @@ pub const PLATEAU_GROWTH: f64 = 1.5;
 pub const PLATEAU_RMS: f64 = 0.5;
 
 /// What the displacement record says.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Mobility {
     /// MSD from the start of production to its middle sample.
     pub msd_middle: f64,
