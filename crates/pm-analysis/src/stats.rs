@@ -1,7 +1,6 @@
 //! Mean and standard error of a correlated time series by block averaging (Flyvbjerg and
 //! Petersen 1989), with a check that the blocking error has reached its plateau.
 
-
 /// Mean, standard error and sample count of one observable.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]

@@ -5,8 +5,6 @@
 //! ball has `R = sqrt((D + 2) / D) R_g` exactly and `kappa^2 = 0`, a 3D spheroid (4, 4, 8)
 //! has `kappa^2 = 1/4`, a 2D ellipse (4, 8) has `kappa^2 = ((64 - 16) / 80)^2 = 0.36`.
 
-
-
 use pm_analysis::droplet::{ball_volume, largest_droplet};
 use pmcore::lattice::{random_in_ball, random_uniform};
 use pmcore::{DVec2, DVec3, RandomSource, SimBox, Vector};

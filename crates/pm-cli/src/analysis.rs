@@ -63,7 +63,9 @@ impl Analyses {
                         analysed,
                         laplace: match (laplace, &tap) {
                             (false, _) => None,
-                            (true, Some(t)) => Some(Laplace::of::<V>(s, ParticleVirialTap::clone(t))),
+                            (true, Some(t)) => {
+                                Some(Laplace::of::<V>(s, ParticleVirialTap::clone(t)))
+                            }
                             (true, None) => {
                                 let t = ParticleVirialTap::install(scene)?;
                                 tap = Some(t.clone());
@@ -99,7 +101,8 @@ impl Analyses {
     /// the force evaluation). Nothing to do without a Laplace analysis.
     pub fn refresh<V: Vector>(&self, scene: &Scene<V>) {
         if let Some(t) = &self.tap {
-            t.refresh(scene).expect("checked when the tap was installed");
+            t.refresh(scene)
+                .expect("checked when the tap was installed");
         }
     }
 

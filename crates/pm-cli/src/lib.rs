@@ -20,13 +20,13 @@ pub mod summary;
 pub mod trajectory_meta;
 
 pub use load::{Loaded, ScenarioError, load_file, load_str, revalidate};
+/// The analyses the summaries report (`pm-analysis`), under their former paths.
+pub use pm_analysis::{mobility, stats};
 pub use run::{RunFailure, RunOptions, run};
 pub use summary::{Status, Summary};
 /// The core and the SPH engine, for xtask's sweeps, which step scenes themselves and compare
 /// particle states with analytic references (`pm_sph::channel_flow`).
 pub use {pm_sph, pmcore};
-/// The analyses the summaries report (`pm-analysis`), under their former paths.
-pub use pm_analysis::{mobility, stats};
 
 /// The built-in demo run by `pm-cli run` without a scenario: a small 2D Lennard-Jones
 /// liquid with a Nose-Hoover thermostat.

@@ -4,13 +4,13 @@
 use crate::analysis::Analyses;
 use crate::build::{BuildError, build_scene_with_probes};
 use crate::load::Loaded;
-use pm_analysis::diffusion::{diffusion, positions_by_id as by_id};
-use pm_analysis::mobility;
 use crate::probes::Probes;
-use pm_analysis::{Estimate, estimate};
 use crate::summary::{Status, Summary};
 use crate::trajectory_meta;
 use indicatif::{ProgressBar, ProgressStyle};
+use pm_analysis::diffusion::{diffusion, positions_by_id as by_id};
+use pm_analysis::mobility;
+use pm_analysis::{Estimate, estimate};
 use pm_io::TrajectoryWriter;
 use pmcore::{
     BondBreak, DVec2, DVec3, Observables, Observer, ObserverError, Particles, Scene, SimBox,

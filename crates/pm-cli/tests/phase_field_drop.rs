@@ -3,10 +3,10 @@
 //! energy `E_kin + E` (E the phase-field free energy, the scene's potential energy) never
 //! rises beyond the integrator's own error, measured on the same scene without damping.
 
+use pm_analysis::droplet::largest_droplet;
 use pm_cli::build::build_scene;
 use pm_cli::load_file;
 use pm_cli::scenario::{InteractionSpec, Scenario};
-use pm_analysis::droplet::largest_droplet;
 use pmcore::{DVec2, Observables, Observer, ObserverError, Particles, SimBox};
 use std::path::Path;
 use std::sync::{Arc, Mutex};

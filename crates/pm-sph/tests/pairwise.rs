@@ -7,8 +7,8 @@
 mod common;
 
 use common::{gradient_error, particles, perturbed_fluid, scene, sph};
-use pm_sph::{DensityForm, PairwiseForce, PairwiseStrength, SphSpecies, VanDerWaals};
 use pm_analysis::droplet::largest_droplet;
+use pm_sph::{DensityForm, PairwiseForce, PairwiseStrength, SphSpecies, VanDerWaals};
 use pmcore::{DVec2, DVec3, ForceTerm, KernelKind, PairTerm, SimBox, Vector};
 
 fn pairwise(n_species: usize) -> PairTerm<PairwiseForce> {

@@ -134,7 +134,11 @@ impl<V: Vector> ForceTerm<V> for Tapped<V> {
     ) -> EnergyVirial {
         let ev = self.inner.add_forces(ctx, force, need);
         if need == Need::Observables {
-            let mut shares = self.tap.shares.lock().unwrap_or_else(PoisonError::into_inner);
+            let mut shares = self
+                .tap
+                .shares
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner);
             if self.first {
                 shares.clear();
                 shares.resize(ctx.particles.len(), 0.0);

@@ -8,8 +8,8 @@ mod common;
 
 use common::{SmoothLj, brute, jittered_fcc, particles, thermal};
 use pmcore::{
-    DVec2, DVec3, Effects, ForceTerm, HookeanBonds, PairTerm, Scene, SceneSettings, SimBox,
-    Vector, VelocityVerlet,
+    DVec2, DVec3, Effects, ForceTerm, HookeanBonds, PairTerm, Scene, SceneSettings, SimBox, Vector,
+    VelocityVerlet,
 };
 
 /// A jittered binary fluid: the shares' sum against the brute-force virial (round-off:
