@@ -50,7 +50,15 @@ fn workspace_crates_respect_the_layers() {
     let deps = dependencies();
     let workspace: BTreeSet<&str> = deps.keys().map(String::as_str).collect();
     for c in [
-        "pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io", "pm-cli", "xtask",
+        "pmcore",
+        "pm-md",
+        "pm-dpd",
+        "pm-sph",
+        "pm-walls",
+        "pm-io",
+        "pm-analysis",
+        "pm-cli",
+        "xtask",
     ] {
         assert!(
             workspace.contains(c),
@@ -64,11 +72,21 @@ fn workspace_crates_respect_the_layers() {
         ("pm-sph", &["pmcore"][..]),
         ("pm-walls", &["pmcore"][..]),
         ("pm-io", &["pmcore"][..]),
+        // The analyses: on the core only, so a library user of one engine can have them.
+        ("pm-analysis", &["pmcore"][..]),
         (
             "pm-cli",
-            &["pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io"][..],
+            &[
+                "pmcore",
+                "pm-md",
+                "pm-dpd",
+                "pm-sph",
+                "pm-walls",
+                "pm-io",
+                "pm-analysis",
+            ][..],
         ),
-        ("xtask", &["pm-cli"][..]),
+        ("xtask", &["pm-cli", "pm-analysis"][..]),
         // Test support: a dev-dependency of the others, never a normal one.
         ("pm-testkit", &["pmcore"][..]),
     ]);

@@ -74,6 +74,28 @@ pub fn estimate(samples: &[f64]) -> Estimate {
     }
 }
 
+/// Mean and standard error of the mean of a series by block averaging: the series is cut
+/// into `blocks` equal blocks (a remainder at the start is dropped) and the error is the
+/// standard deviation of the block means over `sqrt(blocks)` (Flyvbjerg and Petersen 1989:
+/// valid once a block is much longer than the correlation time; [`estimate`] finds the
+/// block length itself). Panics with fewer than 2 blocks or samples than blocks.
+pub fn block_mean(xs: &[f64], blocks: usize) -> (f64, f64) {
+    assert!(
+        blocks >= 2 && xs.len() >= blocks,
+        "{} samples in {blocks} blocks",
+        xs.len()
+    );
+    let len = xs.len() / blocks;
+    let xs = &xs[xs.len() - len * blocks..];
+    let means: Vec<f64> = xs
+        .chunks(len)
+        .map(|c| c.iter().sum::<f64>() / len as f64)
+        .collect();
+    let mean = means.iter().sum::<f64>() / blocks as f64;
+    let var = means.iter().map(|m| (m - mean).powi(2)).sum::<f64>() / (blocks - 1) as f64;
+    (mean, (var / blocks as f64).sqrt())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -140,13 +140,8 @@ pub fn block_means(x: &[f64], n_blocks: usize) -> Vec<f64> {
     x.chunks(b).map(mean).collect()
 }
 
-/// Mean of a correlated time series and its standard error from `n_blocks` block means
-/// (Flyvbjerg and Petersen 1989: valid once a block is much longer than the correlation
-/// time, so that the block means are independent).
-pub fn mean_se(x: &[f64], n_blocks: usize) -> (f64, f64) {
-    let bm = block_means(x, n_blocks);
-    (mean(&bm), std_dev(&bm) / (n_blocks as f64).sqrt())
-}
+/// Mean of a correlated time series and its standard error from `n_blocks` block means.
+pub use pm_analysis::stats::block_mean as mean_se;
 
 /// Variance of a correlated time series and its standard error: the mean squared deviation
 /// from the overall mean is computed per block, and the spread of the `n_blocks` block
