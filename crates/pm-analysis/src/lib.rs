@@ -8,6 +8,7 @@
 //! - [`droplet`]: the largest droplet (radius, shape, coexisting densities) and
 //!   [`drop_shape`]: deformation, the ringing period from zero crossings;
 //!   [`observers::DropletTrace`].
+//! - [`slab`]: a flat slab's tension from the pressure tensor, its equimolar profile.
 //! - [`ringing`]: a damped cosine fitted over seeds, jackknife errors, the capillary period.
 //! - [`laplace`]: region pressures from the force terms' virial per particle
 //!   (`pmcore::ParticleVirialTap`) and the Laplace tension.
@@ -22,6 +23,7 @@ pub mod laplace;
 pub mod mobility;
 pub mod observers;
 pub mod ringing;
+pub mod slab;
 pub mod stats;
 
 pub use error::AnalysisError;

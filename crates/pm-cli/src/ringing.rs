@@ -47,7 +47,6 @@ pub enum RingingError {
     Lost { seed: u64, time: f64 },
 }
 
-
 /// Runs the loaded drop scenario once with `seed` (its steps, equilibration and sampling) and
 /// follows the drop of its `Droplet` analysis.
 pub fn drop_run(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
@@ -116,4 +115,3 @@ pub fn drop_runs(loaded: &Loaded, seeds: &[u64]) -> Result<Vec<DropRun>, Ringing
     }
     seeds.par_iter().map(|&s| drop_run(loaded, s)).collect()
 }
-

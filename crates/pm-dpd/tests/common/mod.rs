@@ -173,4 +173,6 @@ pub fn brute_dpd<V: Vector>(
     out
 }
 
+// Not every test binary that includes this module uses it (as `dead_code` above).
+#[allow(unused_imports)]
 pub use pm_analysis::stats::block_mean;

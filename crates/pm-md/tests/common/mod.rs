@@ -141,6 +141,7 @@ pub fn block_means(x: &[f64], n_blocks: usize) -> Vec<f64> {
 }
 
 /// Mean of a correlated time series and its standard error from `n_blocks` block means.
+#[allow(unused_imports)]
 pub use pm_analysis::stats::block_mean as mean_se;
 
 /// Variance of a correlated time series and its standard error: the mean squared deviation
