@@ -228,7 +228,7 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
         let (coeff, vel, pos) = (&self.coeff[..], &ctx.particles.vel[..], &ctx.particles.pos);
         let pairs = if self.plane_of.iter().all(Option::is_none) {
             // The hot path: four pairs per call.
-            let pairs = FluidPairs { k, coeff, vel };
+            let pairs = FluidPairs::<V, true> { k, coeff, vel };
             pmcore::pair::force_pass_batched(ctx, k.support(), force, need, pairs)
         } else {
             let (sp, planes) = (&ctx.particles.species, &self.plane_of);
@@ -258,6 +258,7 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
             virial: pairs.virial,
         }
     }
+
     /// The symmetric pressure term's exact pair virial (physics.md section 7, eq. 21),
     /// `w_i = (1/2) sum_j r . f = -(1/2) sum_j w_i w_j (P_i / s_i^2 + P_j / s_j^2) r W'(r)`
     /// at the pressures of the last [`ForceTerm::prepare`]; the Morris viscosity, a
@@ -271,53 +272,35 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
         ctx: &ForceContext<'_, V>,
         out: &mut [f64],
     ) -> Result<(), pmcore::NoParticleVirial> {
-        let (k, coeff) = (&self.kernel, &self.coeff[..]);
-        pmcore::pair::virial_pass_batched(ctx, k.support(), out, PressurePairs { k, coeff });
+        let (k, coeff, vel) = (&self.kernel, &self.coeff[..], &ctx.particles.vel[..]);
+        let pressure = FluidPairs::<V, false> { k, coeff, vel };
+        pmcore::pair::virial_pass_batched(ctx, k.support(), out, pressure);
         Ok(())
     }
 }
 
-/// The pressure term alone of a batch of pairs ([`pair_force`] at zero relative velocity).
-struct PressurePairs<'a> {
-    k: &'a Kernel,
-    coeff: &'a [Coefficients],
-}
-
-impl BatchForce for PressurePairs<'_> {
-    #[inline(always)]
-    fn forces(&self, i: usize, b: &PairBatch) -> BatchForces {
-        let at_rest = [F64x4::ZERO; 3];
-        let f = pair_force(
-            self.k,
-            &self.coeff[i].splat(),
-            &Coefficients::gather(self.coeff, &b.j),
-            b.d,
-            b.r2,
-            at_rest,
-        );
-        BatchForces {
-            f,
-            u: F64x4::ZERO,
-            fw: f,
-        }
-    }
-}
-
-/// The pressure and viscous forces of a batch of pairs without walls (the hot path).
-struct FluidPairs<'a, V: Vector> {
+/// The pressure and viscous forces of a batch of pairs without walls (the hot path), or
+/// without `VISCOUS` the pressure term alone ([`pair_force`] at zero relative velocity: the
+/// virial shares).
+struct FluidPairs<'a, V: Vector, const VISCOUS: bool> {
     k: &'a Kernel,
     coeff: &'a [Coefficients],
     vel: &'a [V],
 }
 
-impl<V: Vector> BatchForce for FluidPairs<'_, V> {
+impl<V: Vector, const VISCOUS: bool> BatchForce for FluidPairs<'_, V, VISCOUS> {
     #[inline(always)]
     fn forces(&self, i: usize, b: &PairBatch) -> BatchForces {
-        let vi = self.vel[i].to_array3();
-        let vj: [[f64; 3]; LANES] = std::array::from_fn(|l| self.vel[b.j[l]].to_array3());
-        let vij: [F64x4; 3] = std::array::from_fn(|a| {
-            F64x4::splat(vi[a]) - F64x4::from(std::array::from_fn::<f64, LANES, _>(|l| vj[l][a]))
-        });
+        let vij: [F64x4; 3] = if VISCOUS {
+            let vi = self.vel[i].to_array3();
+            let vj: [[f64; 3]; LANES] = std::array::from_fn(|l| self.vel[b.j[l]].to_array3());
+            std::array::from_fn(|a| {
+                F64x4::splat(vi[a])
+                    - F64x4::from(std::array::from_fn::<f64, LANES, _>(|l| vj[l][a]))
+            })
+        } else {
+            [F64x4::ZERO; 3]
+        };
         let f = pair_force(
             self.k,
             &self.coeff[i].splat(),
