@@ -128,7 +128,7 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
 /// from the first sample). `None` with fewer than 8 samples or a range that is not one.
 ///
 /// ```
-/// use pm_cli::ringing::fit_damped_cosine;
+/// use pm_analysis::ringing::fit_damped_cosine;
 /// let t: Vec<f64> = (0..300).map(|k| 0.5 * k as f64).collect();
 /// let y: Vec<f64> = t.iter().map(|&t| 0.01 + 0.1 * (-0.02 * t).exp() * (0.3 * t + 0.4).cos()).collect();
 /// let f = fit_damped_cosine(&t, &y, (5.0, 100.0)).unwrap();
