@@ -56,6 +56,7 @@ fn workspace_crates_respect_the_layers() {
         "pm-sph",
         "pm-walls",
         "pm-io",
+        "pm-analysis",
         "pm-render",
         "pm-cli",
         "xtask",
@@ -72,6 +73,8 @@ fn workspace_crates_respect_the_layers() {
         ("pm-sph", &["pmcore"][..]),
         ("pm-walls", &["pmcore"][..]),
         ("pm-io", &["pmcore"][..]),
+        // The analyses: on the core only, so a library user of one engine can have them.
+        ("pm-analysis", &["pmcore"][..]),
         ("pm-render", &["pm-io", "pmcore"][..]),
         (
             "pm-cli",
@@ -82,10 +85,11 @@ fn workspace_crates_respect_the_layers() {
                 "pm-sph",
                 "pm-walls",
                 "pm-io",
+                "pm-analysis",
                 "pm-render",
             ][..],
         ),
-        ("xtask", &["pm-cli", "pm-render"][..]),
+        ("xtask", &["pm-cli", "pm-analysis", "pm-render"][..]),
         // Test support: a dev-dependency of the others, never a normal one.
         ("pm-testkit", &["pmcore"][..]),
     ]);

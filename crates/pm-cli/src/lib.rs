@@ -9,15 +9,15 @@ pub mod build;
 pub mod eos_pressure;
 pub mod laplace;
 pub mod load;
-pub mod mobility;
 pub mod probes;
 pub mod ringing;
 pub mod run;
 pub mod scenario;
-pub mod stats;
 pub mod summary;
 
 pub use load::{Loaded, ScenarioError, load_file, load_str, revalidate};
+/// The analyses the summaries report (`pm-analysis`), under their former paths.
+pub use pm_analysis::{mobility, stats};
 pub use run::{RunFailure, RunOptions, run};
 pub use summary::{Status, Summary};
 /// The core and the SPH engine, for xtask's sweeps, which step scenes themselves and compare

@@ -228,7 +228,7 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
         let (coeff, vel, pos) = (&self.coeff[..], &ctx.particles.vel[..], &ctx.particles.pos);
         let pairs = if self.plane_of.iter().all(Option::is_none) {
             // The hot path: four pairs per call.
-            let pairs = FluidPairs { k, coeff, vel };
+            let pairs = FluidPairs::<V, true> { k, coeff, vel };
             pmcore::pair::force_pass_batched(ctx, k.support(), force, need, pairs)
         } else {
             let (sp, planes) = (&ctx.particles.species, &self.plane_of);
@@ -258,23 +258,49 @@ impl<V: Vector> ForceTerm<V> for Sph<V> {
             virial: pairs.virial,
         }
     }
+
+    /// The symmetric pressure term's exact pair virial (physics.md section 7, eq. 21),
+    /// `w_i = (1/2) sum_j r . f = -(1/2) sum_j w_i w_j (P_i / s_i^2 + P_j / s_j^2) r W'(r)`
+    /// at the pressures of the last [`ForceTerm::prepare`]; the Morris viscosity, a
+    /// dissipative stress like DPD's, is left out (it is part of the virial
+    /// [`ForceTerm::add_forces`] returns: the two agree for `mu = 0`). (Not
+    /// `D P_i m_i / rho_i`, the value in a uniform continuum, where `sum_j m_j r W'(r) =
+    /// -D rho`: in a thermal, disordered SPH liquid that reads the pressure twice too high,
+    /// 0.43 against the exact virial's 0.21 at density 1.69, kT 0.1.)
+    fn add_particle_virials(
+        &self,
+        ctx: &ForceContext<'_, V>,
+        out: &mut [f64],
+    ) -> Result<(), pmcore::NoParticleVirial> {
+        let (k, coeff, vel) = (&self.kernel, &self.coeff[..], &ctx.particles.vel[..]);
+        let pressure = FluidPairs::<V, false> { k, coeff, vel };
+        pmcore::pair::virial_pass_batched(ctx, k.support(), out, pressure);
+        Ok(())
+    }
 }
 
-/// The pressure and viscous forces of a batch of pairs without walls (the hot path).
-struct FluidPairs<'a, V: Vector> {
+/// The pressure and viscous forces of a batch of pairs without walls (the hot path), or
+/// without `VISCOUS` the pressure term alone ([`pair_force`] at zero relative velocity: the
+/// virial shares).
+struct FluidPairs<'a, V: Vector, const VISCOUS: bool> {
     k: &'a Kernel,
     coeff: &'a [Coefficients],
     vel: &'a [V],
 }
 
-impl<V: Vector> BatchForce for FluidPairs<'_, V> {
+impl<V: Vector, const VISCOUS: bool> BatchForce for FluidPairs<'_, V, VISCOUS> {
     #[inline(always)]
     fn forces(&self, i: usize, b: &PairBatch) -> BatchForces {
-        let vi = self.vel[i].to_array3();
-        let vj: [[f64; 3]; LANES] = std::array::from_fn(|l| self.vel[b.j[l]].to_array3());
-        let vij: [F64x4; 3] = std::array::from_fn(|a| {
-            F64x4::splat(vi[a]) - F64x4::from(std::array::from_fn::<f64, LANES, _>(|l| vj[l][a]))
-        });
+        let vij: [F64x4; 3] = if VISCOUS {
+            let vi = self.vel[i].to_array3();
+            let vj: [[f64; 3]; LANES] = std::array::from_fn(|l| self.vel[b.j[l]].to_array3());
+            std::array::from_fn(|a| {
+                F64x4::splat(vi[a])
+                    - F64x4::from(std::array::from_fn::<f64, LANES, _>(|l| vj[l][a]))
+            })
+        } else {
+            [F64x4::ZERO; 3]
+        };
         let f = pair_force(
             self.k,
             &self.coeff[i].splat(),
