@@ -345,7 +345,7 @@ fn force_terms<V: Vector>(s: &Scenario) -> Result<Vec<Box<dyn ForceTerm<V>>>, Bu
                             .any(|name| species_index(s, name) as usize == k)
                     })
                     .collect();
-                terms.push(Box::new(pmcore::body_force::BodyForce::new(
+                terms.push(Box::new(pmcore::fields::BodyForce::new(
                     V::from_fn(|a| acceleration[a]),
                     acts_on,
                 )));

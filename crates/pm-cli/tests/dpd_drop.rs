@@ -113,7 +113,7 @@ fn the_normalised_drop_is_nearly_arrested_and_stiffer_than_a_liquid() {
         }
         if step == 2000 || step == 4000 {
             let bx = &scene.system.bx;
-            let centre = pmcore::deform::drop_centre(scene.particles(), bx, 9.0);
+            let centre = pmcore::fields::drop_centre(scene.particles(), bx, 9.0);
             let pos = positions_by_id(scene.particles());
             match &reference {
                 None => reference = Some((pos, centre)),

@@ -19,7 +19,7 @@ mod common;
 
 use common::{kernel, particles, scene, sph, tait_species};
 use pm_sph::{DEFAULT_BETA_MAX, DensityForm, WallPlane};
-use pmcore::body_force::BodyForce;
+use pmcore::fields::BodyForce;
 use pmcore::{DVec2, ForceTerm, KernelKind, Scene, SimBox};
 
 const ALONG: usize = 10;

@@ -8,7 +8,7 @@ use pm_walls::{
     BounceBack, Channel, FractalChannel, Geometry, SharedTally, carve, mobile_inside,
     with_frozen_walls,
 };
-use pmcore::body_force::BodyForce;
+use pmcore::fields::BodyForce;
 use pmcore::{
     DVec2, Effects, ForceTerm, GrootWarren, Modifier, RandomSource, Scene, SceneSettings, SimBox,
     Species, lattice, observables,

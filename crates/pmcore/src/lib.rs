@@ -9,15 +9,13 @@
 //! Units are reduced (mass, length, energy 1; `k_B = 1`); state is f64.
 
 pub mod accum;
-pub mod body_force;
 pub mod bonded;
 pub mod bonds;
-pub mod cosine_force;
-pub mod deform;
 pub mod drop_shape;
 pub mod droplet;
 pub mod effect;
 pub mod error;
+pub mod fields;
 pub mod fragments;
 pub mod integrate;
 pub mod kernels;
@@ -34,7 +32,6 @@ pub mod reduce;
 pub mod scene;
 pub mod simbox;
 mod slab_schedule;
-pub mod strain_field;
 pub mod system;
 pub mod vector;
 pub mod work;
@@ -42,12 +39,11 @@ pub mod work;
 pub use accum::Accum;
 pub use bonded::{BondForces, HookeanBonds};
 pub use bonds::{Bond, BondBreak, BondObservables, Bonds};
-pub use cosine_force::CosineForce;
-pub use deform::Deform;
 pub use effect::{
     Clock, EnergyVirial, ForceContext, ForceTerm, Modifier, ModifierContext, Need, Stage, Virial,
 };
 pub use error::CoreError;
+pub use fields::{BodyForce, CosineForce, Deform, StrainField};
 pub use glam::{DVec2, DVec3};
 pub use integrate::{Effects, GrootWarren, Integrator, VelocityVerlet};
 pub use kernels::{Kernel, KernelKind, KernelScale};
@@ -60,6 +56,5 @@ pub use random::{RandomSource, StreamId};
 pub use recorder::Recorder;
 pub use scene::{Observer, ObserverError, RunError, Scene, SceneSettings};
 pub use simbox::SimBox;
-pub use strain_field::StrainField;
 pub use system::System;
 pub use vector::Vector;

@@ -2,7 +2,7 @@
 //! gravity follows `x0 + v0 t + g t^2 / 2` to round-off; other species and frozen particles
 //! feel nothing; `E_kin - sum m g . x` is conserved.
 
-use pmcore::body_force::BodyForce;
+use pmcore::fields::BodyForce;
 use pmcore::{DVec2, Effects, Particles, Scene, SceneSettings, SimBox, Species, VelocityVerlet};
 
 #[test]

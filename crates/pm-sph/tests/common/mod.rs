@@ -107,7 +107,7 @@ pub fn sph_under_gravity<V: Vector>(
     let limits = term.time_step_limits(g.norm2().sqrt());
     let mut terms: Vec<Box<dyn ForceTerm<V>>> = vec![
         Box::new(term),
-        Box::new(pmcore::body_force::BodyForce::new(g, acts_on)),
+        Box::new(pmcore::fields::BodyForce::new(g, acts_on)),
     ];
     terms.extend(extra);
     (scene(p, bx, terms, limits.max_dt(), skin), limits)

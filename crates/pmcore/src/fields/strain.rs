@@ -1,7 +1,7 @@
 //! A pulling field that holds a drop deformed, switched off at a chosen time: the start of a
 //! shape-relaxation run (review fig. 9) from a drop *equilibrated in its deformed shape*, so
 //! that what follows the release is the drop's own n = 2 relaxation, free of the heat and
-//! expansion an affine stretch of a dense liquid sets off ([`crate::deform`]).
+//! expansion an affine stretch of a dense liquid sets off ([`super::deform`]).
 //!
 //! On every mobile particle, until time `until`, the force per unit mass along axis `a` is
 //!
