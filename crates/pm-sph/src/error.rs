@@ -1,6 +1,6 @@
 //! The error type of `pm-sph`.
 
-use crate::time_step::TimeStepLimit;
+use crate::limit::TimeStepLimit;
 use thiserror::Error;
 
 /// Invalid SPH parameters or a time step the stability limits refuse.

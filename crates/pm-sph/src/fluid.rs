@@ -4,6 +4,7 @@
 use crate::density::{DensityForm, Smoothing};
 use crate::eos::EquationOfState;
 use crate::error::{SphError, non_negative};
+use crate::species::SphSpecies;
 use crate::time_step::TimeStepLimits;
 use crate::wall::WallPlane;
 use pmcore::PairBatch;
@@ -11,16 +12,6 @@ use pmcore::lanes::{F64x4, LANES};
 use pmcore::pair::{BatchForce, BatchForces};
 use pmcore::{EnergyVirial, ForceContext, ForceTerm, Kernel, Need, Real, Vector};
 use rayon::prelude::*;
-
-/// The fluid of one species: its equation of state and dynamic viscosity `mu` (`nu = mu /
-/// rho0`).
-#[derive(Debug)]
-pub struct SphSpecies {
-    /// Equation of state.
-    pub eos: Box<dyn EquationOfState>,
-    /// Dynamic viscosity `mu >= 0` (particle by particle through the species).
-    pub viscosity: f64,
-}
 
 /// Per-particle coefficients of the pair pass, set by the density pass: `P_i / sigma_i^2`,
 /// `1 / sigma_i`, the weight `w_i` (`m_i` or 1) and `mu_i`; of one particle (`T = f64`) or
@@ -81,7 +72,7 @@ impl Coefficients {
 /// internal energy of [`EquationOfState::internal_energy`]); that `E` is the potential energy
 /// reported on observed steps. Walls: [`WallPlane`]s give frozen species the Morris no-slip
 /// velocity treatment in the viscous term. A body force (seed eq. 22) is the separate term
-/// `pmcore::body_force::BodyForce`.
+/// `pmcore::fields::BodyForce`.
 #[derive(Debug)]
 pub struct Sph<V: Vector> {
     kernel: Kernel,

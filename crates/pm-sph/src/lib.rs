@@ -12,7 +12,7 @@
 //! - [`Sph`]: the force term. Its [`pmcore::ForceTerm::prepare`] pass sums the densities
 //!   and evaluates the pressures; its pair pass adds the symmetric pressure term (seed eq.
 //!   21) and the Morris viscosity with a viscosity per species (seed eq. 23, or 24 in number
-//!   form). A body force (seed eq. 22) is `pmcore::body_force::BodyForce`, a term of its
+//!   form). A body force (seed eq. 22) is `pmcore::fields::BodyForce`, a term of its
 //!   own. Integrate with `pmcore::VelocityVerlet`.
 //! - Boundaries: frozen wall particles with the no-slip treatment of Morris et al. (1997)
 //!   ([`WallPlane`]); periodic boxes come from `pmcore::SimBox`.
@@ -48,9 +48,11 @@ mod eos;
 mod error;
 mod fluid;
 mod interpolate;
+mod limit;
 mod pairwise;
 mod phase_field;
 mod points;
+mod species;
 mod time_step;
 mod wall;
 
@@ -59,10 +61,12 @@ pub use clumping::{ClosePairs, ClumpingGuard, close_pairs};
 pub use density::{DensityForm, Smoothing};
 pub use eos::{EquationOfState, IdealGas, Tait, VanDerWaals, WEAKLY_COMPRESSIBLE_MACH};
 pub use error::SphError;
-pub use fluid::{Sph, SphSpecies};
+pub use fluid::Sph;
 pub use interpolate::volumes;
 pub use pairwise::{PairwiseForce, PairwiseStrength};
 pub use phase_field::PhaseField;
 pub use points::PointSums;
-pub use time_step::{TimeStepLimit, TimeStepLimits, limit_length};
+pub use species::SphSpecies;
+pub use limit::TimeStepLimit;
+pub use time_step::{TimeStepLimits, limit_length};
 pub use wall::{DEFAULT_BETA_MAX, WallPlane};

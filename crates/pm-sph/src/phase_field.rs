@@ -39,7 +39,7 @@
 //! mass^2.
 
 use crate::error::{SphError, non_negative};
-use crate::fluid::SphSpecies;
+use crate::species::SphSpecies;
 use crate::time_step::TimeStepLimits;
 use pmcore::{EnergyVirial, ForceContext, ForceTerm, Kernel, Need, Vector};
 use rayon::prelude::*;
