@@ -289,7 +289,7 @@ fn binary_mixture_in_a_scene_uses_each_pair_s_parameters() {
         let terms: Vec<Box<dyn ForceTerm<DVec3>>> = vec![Box::new(
             PairTerm::new("LJ", LennardJones::new(2, &pairs, t).unwrap()).unwrap(),
         )];
-        let scene = Scene::new(
+        let mut scene = Scene::new(
             particles.clone(),
             bx,
             Effects {
@@ -304,6 +304,7 @@ fn binary_mixture_in_a_scene_uses_each_pair_s_parameters() {
             },
         )
         .unwrap();
+        let obs = scene.observe();
         let p = scene.particles();
         assert_ne!(
             p.id,
@@ -334,7 +335,6 @@ fn binary_mixture_in_a_scene_uses_each_pair_s_parameters() {
                 f_scale[j] += (d * fr).length();
             }
         }
-        let obs = scene.observe();
         assert!(
             (obs.potential - energy).abs() <= 1e-12 * e_scale,
             "{t:?}: U {} vs brute {energy}",

@@ -73,10 +73,22 @@ pub struct Scene<V: Vector> {
     pub effects: Effects<V>,
     integrator: Box<dyn Integrator<V>>,
     observers: Vec<Box<dyn Observer<V>>>,
+    /// Energy and virial of the force evaluation of step `last_step`.
     last: EnergyVirial,
+    last_step: u64,
+    /// The clock the force evaluation of the current step saw (its start time).
+    evaluated: Clock,
     momentum_conserved: bool,
     /// Breaks already passed to the observers.
     reported_breaks: usize,
+}
+
+/// Whether `effects` acting on `particles` conserve the total momentum: no particle is
+/// frozen and every term and modifier conserves it.
+pub(crate) fn conserves_momentum<V: Vector>(particles: &Particles<V>, effects: &Effects<V>) -> bool {
+    particles.mobile_count() == particles.len()
+        && effects.terms.iter().all(|t| t.conserves_momentum())
+        && effects.modifiers.iter().all(|m| m.conserves_momentum())
 }
 
 impl<V: Vector> Scene<V> {
@@ -125,9 +137,7 @@ impl<V: Vector> Scene<V> {
         let neighbours = range
             .map(|rc| NeighbourList::new(&bx, rc, settings.skin))
             .transpose()?;
-        let momentum_conserved = particles.mobile_count() == particles.len()
-            && effects.terms.iter().all(|t| t.conserves_momentum())
-            && effects.modifiers.iter().all(|m| m.conserves_momentum());
+        let momentum_conserved = conserves_momentum(&particles, &effects);
         let dof =
             observables::degrees_of_freedom(V::DIM, particles.mobile_count(), momentum_conserved);
         let mut system = System {
@@ -145,12 +155,15 @@ impl<V: Vector> Scene<V> {
         };
         let mut effects = effects;
         let last = system.compute_forces(&mut effects.terms, Need::Observables);
+        let evaluated = system.clock;
         Ok(Self {
             system,
             effects,
             integrator,
             observers: Vec::new(),
             last,
+            last_step: 0,
+            evaluated,
             momentum_conserved,
             reported_breaks: 0,
         })
@@ -186,9 +199,26 @@ impl<V: Vector> Scene<V> {
         &self.system.particles
     }
 
-    /// The standard observables now. The potential energy and virial are those of the last
-    /// force evaluation that was asked for them (every observed step asks).
-    pub fn observe(&self) -> Observables {
+    /// The standard observables of the current state, whenever it is called.
+    ///
+    /// A step an observer samples evaluates its forces with their energy and virial
+    /// ([`Need::Observables`]); the other steps skip them. After such a step the energy and
+    /// virial are evaluated here, by the same force terms on a copy of the system (the
+    /// positions, neighbour list, bonds and random source of the step, at the clock its
+    /// force evaluation saw, so a counter-based noise draws the same numbers), and kept for
+    /// further calls at this step. The copy's forces are dropped and the state is not
+    /// touched (no sort, no bond break, no force changes): a run with extra `observe()`
+    /// calls is bitwise the run without them (`crates/pm-dpd/tests/observe.rs`). The terms'
+    /// per-particle buffers (SPH densities) are recomputed by the next step's evaluation.
+    /// An energy or virial of the positions alone is then bitwise what a sampled step
+    /// reports; a virial of a velocity-dependent force would see the velocities at the end
+    /// of the step rather than those of the step's evaluation (the engines' virials are
+    /// conservative: DPD's pressure uses the conservative virial).
+    pub fn observe(&mut self) -> Observables {
+        if self.last_step != self.system.clock.step {
+            self.last = self.energy_virial_now();
+            self.last_step = self.system.clock.step;
+        }
         let p = &self.system.particles;
         let kinetic = observables::kinetic_energy(p);
         let m = observables::momentum(p).to_array3();
@@ -219,6 +249,22 @@ impl<V: Vector> Scene<V> {
             momentum: m,
             bonds: (self.system.bonds.initial_count() > 0).then(|| self.system.bonds.observables()),
         }
+    }
+
+    /// The energy and virial of the current state, evaluated on a copy of the system (see
+    /// [`Scene::observe`]).
+    fn energy_virial_now(&mut self) -> EnergyVirial {
+        let s = &self.system;
+        let mut copy = System {
+            particles: s.particles.clone(),
+            bx: s.bx,
+            neighbours: s.neighbours.clone(),
+            bonds: s.bonds.clone(),
+            random: s.random,
+            clock: self.evaluated,
+            dof: s.dof,
+        };
+        copy.compute_forces(&mut self.effects.terms, Need::Observables)
     }
 
     fn due(&self, step: u64) -> bool {
@@ -268,6 +314,7 @@ impl<V: Vector> Scene<V> {
             Need::Forces
         };
         self.system.clock.step = next;
+        self.evaluated = self.system.clock;
         let outcome = self
             .integrator
             .step(&mut self.system, &mut self.effects, need);
@@ -275,6 +322,7 @@ impl<V: Vector> Scene<V> {
         self.guard(outcome.motion).map_err(RunError::Unstable)?;
         if need == Need::Observables {
             self.last = outcome.energy_virial;
+            self.last_step = next;
         }
         self.notify()
     }

@@ -71,11 +71,14 @@ fn gravity_gives_the_exact_parabola_on_chosen_species_only() {
         "tracer feels no gravity"
     );
     assert_eq!(at(2), x0[2], "frozen particles never move");
-    let e1 = energy(at(0), p.vel[by_id[0] as usize]);
+    let x1 = at(0);
+    let e1 = energy(x1, p.vel[by_id[0] as usize]);
     assert!((e1 - e0).abs() < 1e-12, "energy {e0} -> {e1}");
+    // No observer sampled: the potential is evaluated for the state at step 1000.
     let reported = scene.observe().potential;
     assert!(
-        (reported - -2.0 * g.dot(x0[0])).abs() < 1e-15,
-        "step-0 potential {reported}"
+        (reported - -2.0 * g.dot(x1)).abs() < 1e-15,
+        "step-1000 potential {reported}, -m g . x = {}",
+        -2.0 * g.dot(x1)
     );
 }

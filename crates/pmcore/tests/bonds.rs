@@ -74,7 +74,7 @@ fn jittered<V: Vector>(net: &Network<V>, jitter: f64, seed: u64) -> Vec<V> {
 /// Energy and forces (by id) of a configuration, from the scene's initial evaluation.
 fn energy_and_forces<V: Vector>(pos: &[V], bonds: &[Bond]) -> (f64, Vec<V>) {
     let n = pos.len();
-    let scene = hookean_scene(pos.to_vec(), vec![V::ZERO; n], bonds.to_vec(), None, 0.01);
+    let mut scene = hookean_scene(pos.to_vec(), vec![V::ZERO; n], bonds.to_vec(), None, 0.01);
     let p = scene.particles();
     let forces = p
         .slots_by_id()

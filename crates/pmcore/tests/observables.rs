@@ -27,7 +27,7 @@ fn fluid_scene<V: Vector>(cells: [usize; 3], frozen: Option<usize>) -> pmcore::S
 
 #[test]
 fn momentum_conserving_scene_removes_d_degrees_of_freedom() {
-    let s3 = fluid_scene::<DVec3>([3, 3, 3], None);
+    let mut s3 = fluid_scene::<DVec3>([3, 3, 3], None);
     let n3 = s3.particles().len();
     assert_eq!(n3, 108);
     assert!(s3.momentum_conserved());
