@@ -25,8 +25,9 @@ fn metadata() -> Value {
     serde_json::from_slice(&out.stdout).expect("metadata is JSON")
 }
 
-/// Normal (non-dev) dependencies of every workspace package, by name.
-fn dependencies() -> BTreeMap<String, BTreeSet<String>> {
+/// The workspace dependencies of every workspace package of one kind (`None`: normal,
+/// `Some("dev")`: dev-dependencies), by name.
+fn dependencies_of_kind(kind: Option<&str>) -> BTreeMap<String, BTreeSet<String>> {
     let meta = metadata();
     meta["packages"]
         .as_array()
@@ -37,12 +38,52 @@ fn dependencies() -> BTreeMap<String, BTreeSet<String>> {
                 .as_array()
                 .unwrap()
                 .iter()
-                .filter(|d| d["kind"].is_null())
+                .filter(|d| d["kind"].as_str() == kind)
                 .map(|d| d["name"].as_str().unwrap().to_owned())
                 .collect();
             (p["name"].as_str().unwrap().to_owned(), deps)
         })
         .collect()
+}
+
+/// Normal (non-dev) dependencies of every workspace package, by name.
+fn dependencies() -> BTreeMap<String, BTreeSet<String>> {
+    dependencies_of_kind(None)
+}
+
+const ENGINES: [&str; 4] = ["pm-md", "pm-dpd", "pm-sph", "pm-walls"];
+
+/// The normal dependencies each workspace crate may have among the workspace's crates.
+/// `pm-analysis` and `pm-render` have their place before they exist.
+fn allowed() -> BTreeMap<&'static str, &'static [&'static str]> {
+    BTreeMap::from([
+        ("pmcore", &[][..]),
+        ("pm-md", &["pmcore"][..]),
+        ("pm-dpd", &["pmcore"][..]),
+        ("pm-sph", &["pmcore"][..]),
+        ("pm-walls", &["pmcore"][..]),
+        ("pm-io", &["pmcore"][..]),
+        // Statistics of samples (block averages): the core's observables, no engine.
+        ("pm-analysis", &["pmcore"][..]),
+        // Pictures of trajectories.
+        ("pm-render", &["pm-io", "pmcore"][..]),
+        (
+            "pm-cli",
+            &[
+                "pmcore",
+                "pm-md",
+                "pm-dpd",
+                "pm-sph",
+                "pm-walls",
+                "pm-io",
+                "pm-analysis",
+                "pm-render",
+            ][..],
+        ),
+        ("xtask", &["pm-cli"][..]),
+        // Test support: a dev-dependency of the others, never a normal one.
+        ("pm-testkit", &["pmcore"][..]),
+    ])
 }
 
 #[test]
@@ -57,21 +98,7 @@ fn workspace_crates_respect_the_layers() {
             "crate {c} is missing from the workspace"
         );
     }
-    let allowed: BTreeMap<&str, &[&str]> = BTreeMap::from([
-        ("pmcore", &[][..]),
-        ("pm-md", &["pmcore"][..]),
-        ("pm-dpd", &["pmcore"][..]),
-        ("pm-sph", &["pmcore"][..]),
-        ("pm-walls", &["pmcore"][..]),
-        ("pm-io", &["pmcore"][..]),
-        (
-            "pm-cli",
-            &["pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io"][..],
-        ),
-        ("xtask", &["pm-cli"][..]),
-        // Test support: a dev-dependency of the others, never a normal one.
-        ("pm-testkit", &["pmcore"][..]),
-    ]);
+    let allowed = allowed();
     for (krate, ds) in &deps {
         let Some(ok) = allowed.get(krate.as_str()) else {
             panic!("crate {krate} has no place in the layers of docs/ARCHITECTURE.md");
@@ -83,6 +110,38 @@ fn workspace_crates_respect_the_layers() {
             );
         }
     }
+}
+
+/// The rule for dev-dependencies (tests, examples, benches): what the crate may depend on
+/// normally, plus `pm-testkit` (test support) and `pm-analysis` (statistics of samples),
+/// plus, for an engine, a sibling engine whose physics a test or example needs (pm-walls'
+/// tests and channel example run pm-dpd's fluid between the walls). Never a crate of a
+/// higher layer: no library crate's tests use pm-io, pm-render, pm-cli or xtask unless it
+/// may depend on them anyway.
+#[test]
+fn dev_dependencies_respect_the_layers() {
+    let dev = dependencies_of_kind(Some("dev"));
+    let workspace: BTreeSet<&str> = dev.keys().map(String::as_str).collect();
+    let allowed = allowed();
+    for (krate, ds) in &dev {
+        let Some(normal) = allowed.get(krate.as_str()) else {
+            panic!("crate {krate} has no place in the layers of docs/ARCHITECTURE.md");
+        };
+        let mut ok: Vec<&str> = normal.to_vec();
+        ok.extend(["pm-testkit", "pm-analysis"]);
+        if ENGINES.contains(&krate.as_str()) {
+            ok.extend(ENGINES.iter().copied().filter(|e| *e != krate.as_str()));
+        }
+        for d in ds.iter().filter(|d| workspace.contains(d.as_str())) {
+            assert!(
+                ok.contains(&d.as_str()),
+                "{krate}'s tests must not depend on {d} (allowed as dev-dependencies: {ok:?})"
+            );
+        }
+    }
+    // The rule is applied: pm-walls' tests use pm-dpd, and that is a dev-dependency only.
+    assert!(dev["pm-walls"].contains("pm-dpd"));
+    assert!(!dependencies()["pm-walls"].contains("pm-dpd"));
 }
 
 #[test]
@@ -105,7 +164,7 @@ fn the_core_does_no_io_and_knows_no_formats() {
             "pmcore depends on {d}; it may use only {permitted:?}"
         );
     }
-    for engine in ["pm-md", "pm-dpd", "pm-sph", "pm-walls"] {
+    for engine in ENGINES {
         for format in ["ron", "serde", "clap", "mcap", "serde_json"] {
             assert!(
                 !deps[engine].contains(format),
