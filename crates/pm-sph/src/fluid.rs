@@ -2,7 +2,6 @@
 //! symmetric pressure term and Morris's viscosity in one pass over the pairs.
 
 use crate::density::{DensityForm, Smoothing};
-use crate::eos::EquationOfState;
 use crate::error::{SphError, non_negative};
 use crate::species::SphSpecies;
 use crate::time_step::TimeStepLimits;
@@ -69,8 +68,8 @@ impl Coefficients {
 /// species' equation of state at the mass density `rho_i`.
 ///
 /// Without viscosity the forces are exactly `-grad E` for `E = sum_i m_i u(rho_i)` (the
-/// internal energy of [`EquationOfState::internal_energy`]); that `E` is the potential energy
-/// reported on observed steps. Walls: [`WallPlane`]s give frozen species the Morris no-slip
+/// internal energy of [`crate::EquationOfState::internal_energy`]); that `E` is the
+/// potential energy reported on observed steps. Walls: [`WallPlane`]s give frozen species the Morris no-slip
 /// velocity treatment in the viscous term. A body force (seed eq. 22) is the separate term
 /// `pmcore::fields::BodyForce`.
 #[derive(Debug)]
