@@ -28,6 +28,7 @@ mod bonded;
 mod error;
 mod lowe_andersen;
 mod many_body;
+mod single_species;
 mod standard;
 
 pub use attraction::{KernelAttraction, KernelPair, LinearAttraction, LinearPair};

@@ -10,6 +10,7 @@
 
 pub mod accum;
 pub mod bonded;
+pub mod builder;
 pub mod bonds;
 pub mod drop_shape;
 pub mod droplet;
@@ -39,6 +40,7 @@ pub mod work;
 pub use accum::Accum;
 pub use bonded::{BondForces, HookeanBonds};
 pub use bonds::{Bond, BondBreak, BondObservables, Bonds};
+pub use builder::SceneBuilder;
 pub use effect::{
     Clock, EnergyVirial, ForceContext, ForceTerm, Modifier, ModifierContext, Need, Stage, Virial,
 };
