@@ -55,14 +55,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
 #[cfg(test)]
 mod tests {
-    /// 100 steps: after 20 steps (0.8 time units) from the random start, the pressure is
-    /// within 3% of the default run's 23.66 and the temperature within 5% of 1.
+    /// 250 steps: after 50 steps (2 time units) from the random start (whose overlaps heat
+    /// the fluid at first), the pressure is within 2% of the default run's 23.66 and the
+    /// temperature within 3% of 1 (measured: 23.68 and 1.012).
     #[test]
     fn a_short_run_is_near_the_long_one() {
-        let run = super::run(100).unwrap();
-        assert_eq!(run.pressure.len(), 8);
+        let run = super::run(250).unwrap();
+        assert_eq!(run.pressure.len(), 20);
         let (p, t) = (super::mean(&run.pressure), super::mean(&run.temperature));
-        assert!((p - 23.66).abs() < 0.03 * 23.66, "pressure {p}");
-        assert!((t - 1.0).abs() < 0.05, "temperature {t}");
+        assert!((p - 23.66).abs() < 0.02 * 23.66, "pressure {p}");
+        assert!((t - 1.0).abs() < 0.03, "temperature {t}");
     }
 }
