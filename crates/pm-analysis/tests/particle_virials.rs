@@ -38,7 +38,7 @@ fn scene(term: Box<dyn ForceTerm<DVec2>>) -> Scene<DVec2> {
 
 /// The shares' sum against the virial trace of the force pass (`W = D V P` at rest).
 fn check(what: &str, term: Box<dyn ForceTerm<DVec2>>) {
-    let s = scene(term);
+    let mut s = scene(term);
     let shares = s.particle_virials().unwrap();
     let sum: f64 = shares.iter().sum();
     let scale: f64 = shares.iter().map(|w| w.abs()).sum();
