@@ -77,23 +77,27 @@ pub fn measure(scheme: Scheme, dt: f64, threads: usize) -> Point {
     // The guard stops a step that moves a particle beyond the skin; from the random start
     // the fastest particles move about 6 dt per step, so the skin grows with dt (more pairs
     // per step: the large steps pay for it in the cost column).
-    let skin = loaded.scenario.integrator.skin().max(10.0 * dt);
-    loaded.scenario.integrator = match scheme {
-        Scheme::VelocityVerlet => IntegratorSpec::GrootWarren {
-            dt,
-            lambda: 0.5,
-            skin,
-        },
-        Scheme::GrootWarren => IntegratorSpec::GrootWarren {
-            dt,
-            lambda: 0.65,
-            skin,
-        },
-        Scheme::LoweAndersen => IntegratorSpec::VelocityVerlet { dt, skin },
-    };
+    let skin = loaded.scenario().integrator.skin().max(10.0 * dt);
     let steps = (RUN_TIME.0 / dt).round() as u64;
     let every = (0.1 / dt).round().max(1.0) as u64;
-    loaded.scenario.run.sample_every = every;
+    loaded
+        .edit(|s| {
+            s.integrator = match scheme {
+                Scheme::VelocityVerlet => IntegratorSpec::GrootWarren {
+                    dt,
+                    lambda: 0.5,
+                    skin,
+                },
+                Scheme::GrootWarren => IntegratorSpec::GrootWarren {
+                    dt,
+                    lambda: 0.65,
+                    skin,
+                },
+                Scheme::LoweAndersen => IntegratorSpec::VelocityVerlet { dt, skin },
+            };
+            s.run.sample_every = every;
+        })
+        .unwrap_or_else(|e| panic!("{file} at dt {dt}: {e}"));
     let opts = RunOptions {
         threads,
         steps: Some(steps),

@@ -24,18 +24,21 @@ pub const REVIEW: (f64, f64) = (0.304, 0.016);
 pub fn measure(rho: f64, kt: f64, threads: usize) -> State {
     let path = crate::workspace_root().join("scenarios/fig02_eos.ron");
     let mut loaded = load_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    let s = &mut loaded.scenario;
-    s.name = format!("fig02_eos_rho{rho}_kt{kt}");
-    match &mut s.system {
-        SystemSpec::Lattice { density, .. } => *density = rho,
-        other => panic!("fig02_eos.ron must start on a lattice, not {other:?}"),
-    }
-    s.velocities = VelocitySpec::MaxwellBoltzmann { kt };
-    for i in &mut s.interactions {
-        if let InteractionSpec::Dpd { kt: t, .. } = i {
-            *t = kt;
-        }
-    }
+    loaded
+        .edit(|s| {
+            s.name = format!("fig02_eos_rho{rho}_kt{kt}");
+            match &mut s.system {
+                SystemSpec::Lattice { density, .. } => *density = rho,
+                other => panic!("fig02_eos.ron must start on a lattice, not {other:?}"),
+            }
+            s.velocities = VelocitySpec::MaxwellBoltzmann { kt };
+            for i in &mut s.interactions {
+                if let InteractionSpec::Dpd { kt: t, .. } = i {
+                    *t = kt;
+                }
+            }
+        })
+        .unwrap_or_else(|e| panic!("fig. 2 at rho {rho}, kt {kt}: {e}"));
     let opts = RunOptions {
         threads,
         ..RunOptions::default()

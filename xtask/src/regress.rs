@@ -48,7 +48,7 @@ fn is_noise(name: &str) -> bool {
 /// The snapshot text of one scenario's short run.
 pub fn snapshot_of(path: &std::path::Path, threads: usize) -> (String, String) {
     let loaded = load_file(path).unwrap_or_else(|e| panic!("{e}"));
-    let short = loaded.scenario.run.regress;
+    let short = loaded.scenario().run.regress;
     let opts = RunOptions {
         threads,
         out: None,

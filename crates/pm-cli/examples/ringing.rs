@@ -21,10 +21,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let runs = drop_runs(&loaded, &seeds)?;
     let r = seed_averaged(&runs, (5.0, 500.0)).ok_or("the fit failed")?;
     let f = r.fit;
-    let d = usize::from(loaded.scenario.dimension);
+    let d = usize::from(loaded.scenario().dimension);
     println!(
         "{}: {} seeds, {:.1} s; R = {:.4}, N = {:.2}, core density {:.4}, equimolar R_e = {:.4}",
-        loaded.scenario.name,
+        loaded.scenario().name,
         r.seeds,
         start.elapsed().as_secs_f64(),
         r.radius,
@@ -54,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let [g, e] = rest {
         let (g, e): (f64, f64) = (g.parse()?, e.parse()?);
-        let mass = loaded.scenario.species[0].mass;
+        let mass = loaded.scenario().species[0].mass;
         // Density N m / V(R) with the gyration radius, and the core density with the
         // equimolar radius.
         for (what, radius) in [("R", r.radius), ("R_e", r.equimolar_radius(d))] {

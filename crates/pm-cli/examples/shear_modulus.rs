@@ -20,11 +20,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err("usage: shear_modulus SCENARIO A".into());
     };
     let loaded = pm_cli::load_file(path.as_ref())?;
-    let s = &loaded.scenario;
+    let s = loaded.scenario();
     if s.dimension != 2 {
         return Err("a 2D scenario, please".into());
     }
-    let mut scene: Scene<DVec2> = build_scene(s)?;
+    let mut scene: Scene<DVec2> = build_scene(loaded.checked())?;
     let drive = CosineForce::new(amplitude.parse()?, &scene.system.bx)?;
     let k = drive.wavenumber();
     scene.effects.terms.push(Box::new(drive.clone()));

@@ -8,7 +8,7 @@ pub(crate) use sph::{
     vdw_attraction,
 };
 
-use crate::load::box_lengths;
+use crate::load::{Checked, box_lengths};
 use crate::scenario::{
     AttractionPairSpec, FluidVelocitySpec, IntegratorSpec, InteractionSpec, KernelKindSpec,
     KernelScaleSpec, LatticeKind, ModifierSpec, PairwiseSpec, Scenario, SystemSpec, TruncationSpec,
@@ -375,14 +375,14 @@ fn force_terms<V: Vector>(s: &Scenario) -> Result<Vec<Box<dyn ForceTerm<V>>>, Bu
     Ok(terms)
 }
 
-fn modifiers<V: Vector>(s: &Scenario, dt: f64) -> Result<Vec<Box<dyn Modifier<V>>>, BuildError> {
+fn modifiers<V: Vector>(s: &Scenario) -> Result<Vec<Box<dyn Modifier<V>>>, BuildError> {
     let mut out: Vec<Box<dyn Modifier<V>>> = Vec::new();
     for m in &s.modifiers {
         out.push(match m {
-            ModifierSpec::Andersen { kt, nu } => Box::new(Andersen::new(*kt, *nu, dt)?),
+            ModifierSpec::Andersen { kt, nu } => Box::new(Andersen::new(*kt, *nu)?),
             ModifierSpec::Berendsen { kt, tau } => Box::new(Berendsen::new(*kt, *tau)?),
             ModifierSpec::LoweAndersen { kt, rate, cutoff } => {
-                Box::new(LoweAndersen::new(*kt, *rate, *cutoff, dt)?)
+                Box::new(LoweAndersen::new(*kt, *rate, *cutoff)?)
             }
             ModifierSpec::NoseHoover { kt, tau, chain } => {
                 Box::new(NoseHooverChain::new(*kt, *tau, *chain)?)
@@ -419,14 +419,23 @@ fn modifiers<V: Vector>(s: &Scenario, dt: f64) -> Result<Vec<Box<dyn Modifier<V>
     Ok(out)
 }
 
-/// Builds the scene of a validated scenario in dimension `V::DIM`.
-pub fn build_scene<V: Vector>(s: &Scenario) -> Result<Scene<V>, BuildError> {
-    Ok(build_scene_with_probes(s)?.0)
+/// Builds the scene of a checked scenario in dimension `V::DIM`.
+pub fn build_scene<V: Vector>(c: &Checked) -> Result<Scene<V>, BuildError> {
+    Ok(build_scene_with_probes(c)?.0)
 }
 
 /// Builds the scene and the extra observables its scenario calls for.
 pub fn build_scene_with_probes<V: Vector>(
+    c: &Checked,
+) -> Result<(Scene<V>, crate::probes::Probes), BuildError> {
+    scene_of(c.scenario(), c.dt())
+}
+
+/// The scene of scenario `s` stepped by `dt`: `s` is a checked scenario, or one with a
+/// part of it left out (the walls' fill run alone).
+fn scene_of<V: Vector>(
     s: &Scenario,
+    dt: f64,
 ) -> Result<(Scene<V>, crate::probes::Probes), BuildError> {
     let lengths = box_lengths(s);
     // The bond topology of a bonded system (none otherwise).
@@ -524,12 +533,12 @@ pub fn build_scene_with_probes<V: Vector>(
         })
         .collect();
     let sp = species_index(s, species_name);
-    let (dt, skin) = (s.integrator.dt(), s.integrator.skin());
+    let skin = s.integrator.skin();
     let terms = force_terms::<V>(s)?;
-    let mut mods = modifiers::<V>(s, dt)?;
+    let mut mods = modifiers::<V>(s)?;
     let walled = match &s.walls {
         Some(w) => {
-            let fill = walls::equilibrated_fill::<V>(s, w, pos.clone())?;
+            let fill = walls::equilibrated_fill::<V>(s, dt, w, pos.clone())?;
             Some(walls::carve_walls(s, w, &bx, &fill)?)
         }
         None => None,

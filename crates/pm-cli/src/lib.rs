@@ -21,7 +21,7 @@ pub mod stats;
 pub mod summary;
 pub mod trajectory_meta;
 
-pub use load::{Loaded, ScenarioError, load_file, load_str, revalidate};
+pub use load::{CheckError, Checked, Loaded, ScenarioError, check, load_file, load_str};
 pub use run::{RunFailure, RunOptions, run};
 pub use summary::{Status, Summary};
 /// The core and the SPH engine, for xtask's sweeps, which step scenes themselves and compare

@@ -53,18 +53,78 @@ pub enum ScenarioError {
     },
 }
 
-/// A parsed, validated scenario with its source text (kept for the output's metadata).
+/// A scenario that passed every check, with what the checks decided: the time step (given,
+/// or chosen from the SPH limits). Only [`check`] makes one, so a `Checked` is valid; the
+/// scenario inside is read-only (an edit goes through [`check`] again).
+#[derive(Clone, Debug)]
+pub struct Checked {
+    scenario: Scenario,
+    dt: f64,
+}
+
+impl Checked {
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The time step of the scene (the file's, or the largest the SPH limits admit).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The same scenario with another seed (no check depends on the seed).
+    pub fn with_seed(&self, seed: u64) -> Checked {
+        let mut out = self.clone();
+        out.scenario.seed = seed;
+        out
+    }
+}
+
+/// Checks every value of a scenario: the scene [`crate::build::build_scene`] makes of the
+/// result holds only what the scenario names, with every value the engines accept.
+pub fn check(s: &Scenario) -> Result<Checked, CheckError> {
+    let dt = validate(s)?;
+    Ok(Checked {
+        scenario: s.clone(),
+        dt,
+    })
+}
+
+/// A parsed, checked scenario with its source text (kept for the output's metadata).
 #[derive(Clone, Debug)]
 pub struct Loaded {
-    /// The scenario.
-    pub scenario: Scenario,
+    checked: Checked,
     /// The file's text.
     pub text: String,
     /// Where it came from.
     pub origin: String,
 }
 
-/// Reads, parses and validates a scenario file.
+impl Loaded {
+    /// The checked scenario.
+    pub fn checked(&self) -> &Checked {
+        &self.checked
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.checked.scenario
+    }
+
+    /// Changes the scenario in code (a sweep's variant of a loaded file, e.g. in `cargo
+    /// xtask accuracy`) and checks the result as loading checks a file (the `SphVerlet` dt
+    /// it leaves out is chosen again). On an error the loaded scenario is unchanged; the
+    /// error names the field and the problem (there is no text to locate it in).
+    pub fn edit(&mut self, change: impl FnOnce(&mut Scenario)) -> Result<(), CheckError> {
+        let mut s = self.checked.scenario.clone();
+        change(&mut s);
+        self.checked = check(&s)?;
+        Ok(())
+    }
+}
+
+/// Reads, parses and checks a scenario file.
 pub fn load_file(path: &Path) -> Result<Loaded, ScenarioError> {
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
         path: path.to_owned(),
@@ -73,11 +133,11 @@ pub fn load_file(path: &Path) -> Result<Loaded, ScenarioError> {
     load_str(&text, &path.display().to_string())
 }
 
-/// Parses and validates scenario text; `origin` names it in messages.
+/// Parses and checks scenario text; `origin` names it in messages.
 pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
     let options =
         ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let mut scenario: Scenario = options.from_str(text).map_err(|e| {
+    let scenario: Scenario = options.from_str(text).map_err(|e| {
         let (line, column) = (e.position.line, e.position.col);
         let offset = offset_of(text, line, column);
         let message = match field_before(text, offset) {
@@ -93,16 +153,10 @@ pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
             span: offset.into(),
         }
     })?;
-    let checked = validate(&scenario);
-    if let (Ok(dt), IntegratorSpec::SphVerlet { dt: chosen, .. }) =
-        (&checked, &mut scenario.integrator)
-    {
-        *chosen = Some(*dt);
-    }
-    if let Err(p) = checked {
+    let checked = check(&scenario).map_err(|p| {
         let offset = locate(text, &p.path);
         let (line, column) = line_col(text, offset);
-        return Err(ScenarioError::Invalid {
+        ScenarioError::Invalid {
             path: origin.to_owned(),
             line,
             column,
@@ -110,25 +164,13 @@ pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
             problem: p.problem,
             src: NamedSource::new(origin, text.to_owned()),
             span: (offset, p.path.last().map_or(1, |s| s.len())).into(),
-        });
-    }
+        }
+    })?;
     Ok(Loaded {
-        scenario,
+        checked,
         text: text.to_owned(),
         origin: origin.to_owned(),
     })
-}
-
-/// Checks a scenario changed in code (a sweep's variant of a loaded file, e.g. in `cargo
-/// xtask accuracy`) as loading checks a file, and chooses the `SphVerlet` dt it leaves out.
-/// The error names the field and the problem (there is no text to locate it in).
-pub fn revalidate(loaded: &mut Loaded) -> Result<(), String> {
-    let dt =
-        validate(&loaded.scenario).map_err(|p| format!("`{}`: {}", p.path.join("."), p.problem))?;
-    if let IntegratorSpec::SphVerlet { dt: chosen, .. } = &mut loaded.scenario.integrator {
-        *chosen = Some(dt);
-    }
-    Ok(())
 }
 
 fn offset_of(text: &str, line: usize, column: usize) -> usize {
@@ -186,12 +228,17 @@ fn locate(text: &str, path: &[String]) -> usize {
     from
 }
 
-/// A problem found by validation: the field path and what is wrong.
-#[derive(Debug)]
-struct Problem {
-    path: Vec<String>,
-    problem: String,
+/// A problem found by [`check`]: the field path and what is wrong.
+#[derive(Debug, Error)]
+#[error("`{}`: {problem}", path.join("."))]
+pub struct CheckError {
+    /// The field, outermost first (`["interactions", "Dpd", "gamma"]`).
+    pub path: Vec<String>,
+    /// What is wrong, with the value found and the value expected.
+    pub problem: String,
 }
+
+type Problem = CheckError;
 
 fn problem(path: &[&str], problem: impl Into<String>) -> Problem {
     Problem {
@@ -547,7 +594,7 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             format!("got {kt}, expected a temperature >= 0"),
         )?;
     }
-    let (dt, skin) = (s.integrator.dt(), s.integrator.skin());
+    let skin = s.integrator.skin();
     if let IntegratorSpec::GrootWarren { lambda, .. } = s.integrator {
         require(
             (0.0..=1.0).contains(&lambda),
@@ -557,8 +604,8 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             ),
         )?;
     }
-    let given_dt = sph::given_dt(s);
-    if given_dt.is_some() {
+    let given_dt = s.integrator.given_dt();
+    if let Some(dt) = given_dt {
         positive(dt, &["integrator", "dt"])?;
     }
     positive(skin, &["integrator", "skin"])?;

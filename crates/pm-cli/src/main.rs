@@ -173,7 +173,7 @@ fn main() -> ExitCode {
                 println!(
                     "{}: scenario `{}` is valid",
                     scenario.display(),
-                    l.scenario.name
+                    l.scenario().name
                 );
                 ExitCode::SUCCESS
             }
@@ -205,7 +205,7 @@ fn main() -> ExitCode {
             }
             let out = (!no_trajectory).then(|| {
                 out.unwrap_or_else(|| {
-                    PathBuf::from("out").join(format!("{}.mcap", loaded.scenario.name))
+                    PathBuf::from("out").join(format!("{}.mcap", loaded.scenario().name))
                 })
             });
             let opts = RunOptions {

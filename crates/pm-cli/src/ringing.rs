@@ -77,7 +77,7 @@ impl DropRun {
 /// Runs the loaded drop scenario once with `seed` (its steps, equilibration and sampling) and
 /// follows the drop of its `Droplet` analysis.
 pub fn drop_run(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
-    if loaded.scenario.dimension == 2 {
+    if loaded.scenario().dimension == 2 {
         drop_run_in::<DVec2>(loaded, seed)
     } else {
         drop_run_in::<DVec3>(loaded, seed)
@@ -85,11 +85,11 @@ pub fn drop_run(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
 }
 
 fn drop_run_in<V: Vector>(loaded: &Loaded, seed: u64) -> Result<DropRun, RingingError> {
-    let mut s = loaded.scenario.clone();
-    s.seed = seed;
-    let analyses = Analyses::of::<V>(&s);
+    let checked = loaded.checked().with_seed(seed);
+    let s = checked.scenario();
+    let analyses = Analyses::of::<V>(s);
     let mut scene: Scene<V> =
-        build_scene(&s).map_err(|source| RingingError::Build { seed, source })?;
+        build_scene(&checked).map_err(|source| RingingError::Build { seed, source })?;
     let mut out = DropRun::default();
     let step_err = |source| RingingError::Step { seed, source };
     scene.observe_now().map_err(step_err)?;
@@ -129,13 +129,13 @@ fn drop_run_in<V: Vector>(loaded: &Loaded, seed: u64) -> Result<DropRun, Ringing
 /// thread count, so the set is too).
 pub fn drop_runs(loaded: &Loaded, seeds: &[u64]) -> Result<Vec<DropRun>, RingingError> {
     if !loaded
-        .scenario
+        .scenario()
         .analysis
         .iter()
         .any(|a| a.kind() == "Droplet")
     {
         return Err(RingingError::NoDroplet {
-            scenario: loaded.scenario.name.clone(),
+            scenario: loaded.scenario().name.clone(),
         });
     }
     seeds.par_iter().map(|&s| drop_run(loaded, s)).collect()

@@ -219,7 +219,7 @@ pub fn run(loaded: &Loaded, opts: &RunOptions) -> Result<Summary, RunFailure> {
             threads: opts.threads,
             source,
         })?;
-    pool.install(|| match loaded.scenario.dimension {
+    pool.install(|| match loaded.scenario().dimension {
         2 => run_in::<DVec2>(loaded, opts, pool.current_num_threads()),
         _ => run_in::<DVec3>(loaded, opts, pool.current_num_threads()),
     })
@@ -230,15 +230,15 @@ fn run_in<V: Vector>(
     opts: &RunOptions,
     threads: usize,
 ) -> Result<Summary, RunFailure> {
-    let s = &loaded.scenario;
+    let s = loaded.scenario();
     let steps = opts.steps.unwrap_or(s.run.steps);
     let equilibration = opts
         .equilibration
         .unwrap_or(s.run.equilibration)
         .min(steps.saturating_sub(1));
-    let dt = s.integrator.dt();
+    let dt = loaded.checked().dt();
     work::reset();
-    let (mut scene, probes): (Scene<V>, Probes) = build_scene_with_probes(s)?;
+    let (mut scene, probes): (Scene<V>, Probes) = build_scene_with_probes(loaded.checked())?;
     let n = scene.particles().len();
     let samples: Samples = Arc::default();
     let msd: Arc<Mutex<Vec<f64>>> = Arc::default();

@@ -614,7 +614,7 @@ pub enum IntegratorSpec {
     },
     /// Velocity Verlet for SPH: `dt` is checked against the SPH time-step limits (sound
     /// speed, viscosity, body force) and refused above them; without `dt` the largest
-    /// admissible one is chosen when the scenario is loaded.
+    /// admissible one is chosen when the scenario is checked.
     SphVerlet {
         #[serde(default)]
         dt: Option<f64>,
@@ -632,14 +632,14 @@ pub enum IntegratorSpec {
 }
 
 impl IntegratorSpec {
-    /// The time step.
-    pub fn dt(&self) -> f64 {
+    /// The time step the file gives (`None`: `SphVerlet` without `dt`, chosen by
+    /// `load::check`; the scene's step is `Checked::dt`).
+    pub fn given_dt(&self) -> Option<f64> {
         match *self {
             IntegratorSpec::VelocityVerlet { dt, .. } | IntegratorSpec::GrootWarren { dt, .. } => {
-                dt
+                Some(dt)
             }
-            // Chosen by `load` when the file leaves it out; NaN (refused) before that.
-            IntegratorSpec::SphVerlet { dt, .. } => dt.unwrap_or(f64::NAN),
+            IntegratorSpec::SphVerlet { dt, .. } => dt,
         }
     }
 

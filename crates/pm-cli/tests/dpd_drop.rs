@@ -91,8 +91,8 @@ fn positions_by_id(p: &Particles<DVec3>) -> Vec<DVec3> {
 #[test]
 fn the_normalised_drop_is_nearly_arrested_and_stiffer_than_a_liquid() {
     let loaded = load_str(SCENARIO, "dpd_drop").unwrap();
-    let s = &loaded.scenario;
-    let mut scene = build_scene::<DVec3>(s).unwrap();
+    let s = loaded.scenario();
+    let mut scene = build_scene::<DVec3>(loaded.checked()).unwrap();
     let analyses = Analyses::of::<DVec3>(s);
     let (mut late_deformation, mut radius, mut density, mut tension) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());

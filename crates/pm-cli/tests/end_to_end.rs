@@ -66,8 +66,8 @@ fn trajectory_reads_back_with_our_reader_and_the_python_readers() {
     let path = temp("demo.mcap");
     let summary = run(&loaded, &opts(2, Some(path.clone()))).unwrap();
     let t = pm_io::read_trajectory(&path).unwrap();
-    let frame_every = loaded.scenario.run.frame_every;
-    let sample_every = loaded.scenario.run.sample_every;
+    let frame_every = loaded.scenario().run.frame_every;
+    let sample_every = loaded.scenario().run.sample_every;
     assert_eq!(
         t.frames.len() as u64,
         STEPS / frame_every + 1,
@@ -79,7 +79,7 @@ fn trajectory_reads_back_with_our_reader_and_the_python_readers() {
     assert!(t.metadata["program"].starts_with("pm-cli "));
 
     // The simulation's own initial positions, ordered by id and wrapped as written.
-    let scene = pm_cli::build::build_scene::<DVec2>(&loaded.scenario).unwrap();
+    let scene = pm_cli::build::build_scene::<DVec2>(loaded.checked()).unwrap();
     let p = scene.particles();
     let initial: Vec<[f64; 3]> = p
         .slots_by_id()

@@ -43,7 +43,7 @@ fn melt(seed: u64) -> [[f64; 4]; 2] {
         .build()
         .unwrap();
     pool.install(|| {
-        let mut scene = pm_cli::build::build_scene::<DVec3>(&loaded.scenario).unwrap();
+        let mut scene = pm_cli::build::build_scene::<DVec3>(loaded.checked()).unwrap();
         scene.add_observer(Box::new(Capture(samples.clone())));
         scene.observe_now().unwrap();
         for _ in 0..100 {

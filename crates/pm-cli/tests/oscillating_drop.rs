@@ -296,7 +296,7 @@ fn thermal_drop_rings_at_lambs_period() {
     );
     let mut loaded = pm_cli::load_file(path.as_ref()).unwrap();
     // Two periods after the release at t = 40.3 (3720 steps: t = 205.5).
-    loaded.scenario.run.steps = 3720;
+    loaded.edit(|s| s.run.steps = 3720).unwrap();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build()
@@ -342,7 +342,7 @@ fn thermal_drop_is_the_same_on_one_and_two_threads() {
         "/../../scenarios/fig09_oscillating_drop_thermal.ron"
     );
     let mut loaded = pm_cli::load_file(path.as_ref()).unwrap();
-    loaded.scenario.run.steps = 800;
+    loaded.edit(|s| s.run.steps = 800).unwrap();
     let on = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)

@@ -49,13 +49,13 @@ impl Observer<DVec2> for DropLog {
 fn fig10() -> Scenario {
     let path =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/fig10_phase_field_drop.ron");
-    load_file(&path).unwrap().scenario
+    load_file(&path).unwrap().scenario().clone()
 }
 
 /// Runs `s` for `steps` steps, sampling every `every` (box 50 x 50, link = the support 2.5,
 /// as the scenario's `Droplet` analysis).
 fn run(s: &Scenario, steps: u64, every: u64) -> Vec<Sample> {
-    let mut scene = build_scene::<DVec2>(s).unwrap();
+    let mut scene = build_scene::<DVec2>(&pm_cli::check(s).unwrap()).unwrap();
     let rows = Arc::new(Mutex::new(Vec::new()));
     scene.add_observer(Box::new(DropLog {
         every,
@@ -187,7 +187,7 @@ fn block_relaxes_into_a_round_drop_with_falling_free_energy() {
 /// per axis (`jitter: 0.1`), and actually moved (not all on the lattice).
 #[test]
 fn block_is_centred_and_jittered() {
-    let scene = build_scene::<DVec2>(&fig10()).unwrap();
+    let scene = build_scene::<DVec2>(&pm_cli::check(&fig10()).unwrap()).unwrap();
     let p = scene.particles();
     assert_eq!(p.len(), 360);
     let a0 = 1.6f64.powf(-0.5);

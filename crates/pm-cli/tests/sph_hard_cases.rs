@@ -68,11 +68,7 @@ fn a_clumping_fraction_outside_zero_one_is_refused() {
 fn dt_at_the_cfl_limit_loads_and_just_above_is_refused() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/sph_taylor_green.ron");
     let text = std::fs::read_to_string(path).unwrap();
-    let chosen = load_str(&text, "taylor-green")
-        .unwrap()
-        .scenario
-        .integrator
-        .dt();
+    let chosen = load_str(&text, "taylor-green").unwrap().checked().dt();
     let with_dt = |dt: f64| {
         text.replace(
             "SphVerlet(skin: 0.0166)",
@@ -81,7 +77,7 @@ fn dt_at_the_cfl_limit_loads_and_just_above_is_refused() {
     };
     assert!(text.contains("SphVerlet(skin: 0.0166)"));
     let at = load_str(&with_dt(chosen), "at the limit").unwrap();
-    assert_eq!(at.scenario.integrator.dt(), chosen);
+    assert_eq!(at.checked().dt(), chosen);
     let err = load_str(&with_dt(chosen.next_up()), "above the limit")
         .unwrap_err()
         .to_string();

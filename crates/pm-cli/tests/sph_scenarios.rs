@@ -35,9 +35,14 @@ fn left_out_dt_is_the_tightest_limit() {
         ("sph_taylor_green.ron", 0.25 * (0.1 / 3.0) / 10.0),
     ] {
         let loaded = scenario(name);
-        let IntegratorSpec::SphVerlet { dt: Some(dt), .. } = loaded.scenario.integrator else {
-            panic!("{name}: dt not chosen");
-        };
+        assert!(
+            matches!(
+                loaded.scenario().integrator,
+                IntegratorSpec::SphVerlet { dt: None, .. }
+            ),
+            "{name}: the file gives dt"
+        );
+        let dt = loaded.checked().dt();
         assert!((dt - want).abs() < 1e-15, "{name}: dt = {dt}, want {want}");
     }
 }

@@ -53,8 +53,8 @@ fn scenario(walls: &str, kt: f64, g: f64, cells: [usize; 2], periodic_y: bool) -
 /// Builds the scene and its geometry.
 fn scene_and_geometry(text: &str) -> (Scene<DVec2>, Box<dyn Geometry<DVec2>>) {
     let loaded = load_str(text, "walls_test").unwrap_or_else(|e| panic!("{e}"));
-    let s = &loaded.scenario;
-    let scene = build_scene::<DVec2>(s).unwrap_or_else(|e| panic!("{e}"));
+    let s = loaded.scenario();
+    let scene = build_scene::<DVec2>(loaded.checked()).unwrap_or_else(|e| panic!("{e}"));
     let g = geometry(s, s.walls.as_ref().unwrap(), &scene.system.bx).unwrap();
     (scene, g)
 }
@@ -124,9 +124,9 @@ fn layer_area(g: &dyn Geometry<DVec2>, l: DVec2, thickness: f64, h: f64) -> f64 
 fn figure_scenarios_build_frozen_walls_at_the_fluid_density() {
     for name in ["fig03_drop_channel", "fig04_fractal_channel"] {
         let loaded = pm_cli::load_file(&root().join(format!("scenarios/{name}.ron"))).unwrap();
-        let s = &loaded.scenario;
+        let s = loaded.scenario();
         let w = s.walls.as_ref().unwrap();
-        let scene = build_scene::<DVec2>(s).unwrap();
+        let scene = build_scene::<DVec2>(loaded.checked()).unwrap();
         let g = geometry(s, w, &scene.system.bx).unwrap();
         let p = scene.particles();
         let frozen: Vec<usize> = (0..p.len()).filter(|&i| p.frozen[i]).collect();
@@ -170,7 +170,7 @@ fn a_scene_without_walls_pays_nothing_for_them() {
             .build()
             .unwrap();
         pool.install(|| {
-            let mut scene = build_scene::<DVec2>(&loaded.scenario).unwrap();
+            let mut scene = build_scene::<DVec2>(loaded.checked()).unwrap();
             let names: Vec<String> = scene
                 .effects
                 .modifiers
@@ -251,7 +251,7 @@ fn narrow_throats_and_grains_across_the_boundary_are_stable() {
 fn an_unreachable_porosity_is_refused_with_a_clear_message() {
     let walls = r#"walls: (geometry: Porous(porosity: 0.1, min_radius: 2.0, max_radius: 2.0, gap: 0.5, attempts: 20000), species: "W"),"#;
     let loaded = load_str(&scenario(walls, 0.5, 0.0, [28, 28], true), "walls_test").unwrap();
-    let err = build_scene::<DVec2>(&loaded.scenario)
+    let err = build_scene::<DVec2>(loaded.checked())
         .err()
         .expect("refused")
         .to_string();
@@ -275,7 +275,7 @@ fn walls_carved_from_an_equilibrated_fill_have_the_fluid_density() {
         let text =
             scenario(&walls, 0.5, 0.02, [30, 20], false).replace("density: 3.1", "density: 2.5");
         let loaded = load_str(&text, "walls_test").unwrap_or_else(|e| panic!("{e}"));
-        let scene = build_scene::<DVec2>(&loaded.scenario).unwrap();
+        let scene = build_scene::<DVec2>(loaded.checked()).unwrap();
         let p = scene.particles();
         let mut wall: Vec<[u64; 2]> = (0..p.len())
             .filter(|&i| p.frozen[i])
@@ -327,8 +327,9 @@ fn extruded_fractal_slit_in_3d() {
     run: (steps: 100, sample_every: 10, frame_every: 0),
 )"#;
     let loaded = load_str(text, "slit3d").unwrap_or_else(|e| panic!("{e}"));
-    let s = &loaded.scenario;
-    let mut scene = build_scene::<pmcore::DVec3>(s).unwrap_or_else(|e| panic!("{e}"));
+    let s = loaded.scenario();
+    let mut scene =
+        build_scene::<pmcore::DVec3>(loaded.checked()).unwrap_or_else(|e| panic!("{e}"));
     let g = geometry(s, s.walls.as_ref().unwrap(), &scene.system.bx).unwrap();
     let p = scene.particles();
     assert!(
@@ -353,7 +354,7 @@ fn a_drop_inside_the_solid_is_refused() {
     let walls = r#"walls: (geometry: Channel(width: 6.0), species: "W",
         fluid: Drop(centre: [10.0, 1.5], radius: 0.5)),"#;
     let loaded = load_str(&scenario(walls, 0.5, 0.0, [30, 20], false), "walls_test").unwrap();
-    let err = build_scene::<DVec2>(&loaded.scenario)
+    let err = build_scene::<DVec2>(loaded.checked())
         .err()
         .expect("refused")
         .to_string();
@@ -424,10 +425,10 @@ fn strongly_wetting_walls_hold_the_temperature() {
     assert_ne!(text, base);
     let loaded = load_str(&text, "walls_test").unwrap_or_else(|e| panic!("{e}"));
     let (mut scene, probes) =
-        pm_cli::build::build_scene_with_probes::<DVec2>(&loaded.scenario).unwrap();
+        pm_cli::build::build_scene_with_probes::<DVec2>(loaded.checked()).unwrap();
     let g = geometry(
-        &loaded.scenario,
-        loaded.scenario.walls.as_ref().unwrap(),
+        loaded.scenario(),
+        loaded.scenario().walls.as_ref().unwrap(),
         &scene.system.bx,
     )
     .unwrap();

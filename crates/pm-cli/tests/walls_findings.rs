@@ -30,9 +30,9 @@ fn track(name: &str, seed_offset: u64, equilibration: u64, blocks: usize, block:
         .join("../../scenarios")
         .join(name);
     let mut loaded = load_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    loaded.scenario.seed += seed_offset;
-    let s = &loaded.scenario;
-    let (mut scene, probes) = build_scene_with_probes::<DVec2>(s).unwrap();
+    loaded.edit(|s| s.seed += seed_offset).unwrap();
+    let s = loaded.scenario();
+    let (mut scene, probes) = build_scene_with_probes::<DVec2>(loaded.checked()).unwrap();
     let analyses = Analyses::of::<DVec2>(s);
     let value = |named: &[(&'static str, f64)], key: &str| {
         named
@@ -46,7 +46,7 @@ fn track(name: &str, seed_offset: u64, equilibration: u64, blocks: usize, block:
     for _ in 0..equilibration {
         scene.step().unwrap();
     }
-    let dt = s.integrator.dt();
+    let dt = loaded.checked().dt();
     let (mut velocity, mut left_behind) = (Vec::new(), Vec::new());
     for _ in 0..blocks {
         let x0 = com(&scene);
@@ -120,14 +120,9 @@ struct Branch {
 }
 
 /// Runs `s` for `equilibration` steps, then `blocks` blocks of `block` steps.
-fn branch_track(
-    s: &pm_cli::scenario::Scenario,
-    equilibration: u64,
-    blocks: usize,
-    block: u64,
-) -> Branch {
-    let (mut scene, _) = build_scene_with_probes::<DVec2>(s).unwrap();
-    let analyses = Analyses::of::<DVec2>(s);
+fn branch_track(c: &pm_cli::Checked, equilibration: u64, blocks: usize, block: u64) -> Branch {
+    let (mut scene, _) = build_scene_with_probes::<DVec2>(c).unwrap();
+    let analyses = Analyses::of::<DVec2>(c.scenario());
     for _ in 0..equilibration {
         scene.step().unwrap();
     }
@@ -191,15 +186,15 @@ fn liquid_enters_a_side_branch_and_bridges_it_with_strongly_wetting_walls() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../scenarios/fig05_fracture_aperture_wetting.ron");
     let text = std::fs::read_to_string(&path).unwrap();
-    let wetting = load_file(&path).unwrap_or_else(|e| panic!("{e}")).scenario;
+    let wetting = load_file(&path).unwrap_or_else(|e| panic!("{e}"));
     let control_text = text.replace(
         r#"("L", "W"), s_r: 37.5, r0_r: 0.73, s_a: 39.375"#,
         r#"("L", "W"), s_r: 37.5, r0_r: 0.73, s_a: 19.6875"#,
     );
     assert_ne!(control_text, text);
-    let control = pm_cli::load_str(&control_text, "control").unwrap().scenario;
-    let w = branch_track(&wetting, 10000, 10, 1000);
-    let c = branch_track(&control, 5000, 5, 1000);
+    let control = pm_cli::load_str(&control_text, "control").unwrap();
+    let w = branch_track(wetting.checked(), 10000, 10, 1000);
+    let c = branch_track(control.checked(), 5000, 5, 1000);
     let (nw, enw) = mean_se(&w.in_branch);
     let (nc, enc) = mean_se(&c.in_branch);
     let (sw, esw) = mean_se(&w.spanned);

@@ -5,7 +5,7 @@ use pmcore::random::{normal, streams, uniform};
 use pmcore::{Modifier, ModifierContext, Stage, Vector};
 
 /// Lowe (1999): after each step of a conservative-force integration, every pair closer than
-/// `rc` is, with probability `Gamma dt`, given a new relative velocity along its axis `e`,
+/// `rc` is, with probability `Gamma dt` (`dt` the scene's, `ctx.clock.dt`), given a new relative velocity along its axis `e`,
 /// drawn from the Maxwell-Boltzmann distribution of the relative velocity (variance
 /// `kT / mu`, `mu = m_i m_j / (m_i + m_j)`: `2 kT / m` for equal masses), keeping the pair's
 /// centre-of-mass velocity:
@@ -22,12 +22,11 @@ pub struct LoweAndersen {
     kt: f64,
     rate: f64,
     rc: f64,
-    probability: f64,
 }
 
 impl LoweAndersen {
-    /// Temperature `kt`, pair collision rate `Gamma` (per unit time), range `rc`, step `dt`.
-    pub fn new(kt: f64, rate: f64, rc: f64, dt: f64) -> Result<Self, DpdError> {
+    /// Temperature `kt`, pair collision rate `Gamma` (per unit time), range `rc`.
+    pub fn new(kt: f64, rate: f64, rc: f64) -> Result<Self, DpdError> {
         let bad = |what, value, expected| DpdError::OutOfRange {
             what,
             value,
@@ -39,20 +38,23 @@ impl LoweAndersen {
         if !(rc.is_finite() && rc > 0.0) {
             return Err(bad("cutoff", rc, "a positive cutoff"));
         }
-        let probability = rate * dt;
-        if !(rate.is_finite() && rate > 0.0 && probability <= 1.0) {
-            return Err(bad(
-                "Gamma dt",
-                probability,
-                "a collision probability per step in (0, 1]",
-            ));
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(bad("Gamma", rate, "a positive collision rate"));
         }
-        Ok(Self {
-            kt,
-            rate,
-            rc,
-            probability,
-        })
+        Ok(Self { kt, rate, rc })
+    }
+
+    /// Refuses a time step whose collision probability per step `Gamma dt` exceeds 1.
+    pub fn check_time_step(&self, dt: f64) -> Result<(), DpdError> {
+        let probability = self.rate * dt;
+        if probability > 1.0 {
+            return Err(DpdError::OutOfRange {
+                what: "Gamma dt",
+                value: probability,
+                expected: "a collision probability per step in (0, 1]",
+            });
+        }
+        Ok(())
     }
 
     /// The collision rate `Gamma`.
@@ -82,7 +84,7 @@ impl<V: Vector> Modifier<V> for LoweAndersen {
         let inv_mass = p.inv_mass_of_species().to_vec();
         let (pos, species, id, frozen) = (&p.pos, &p.species, &p.id, &p.frozen);
         let (random, step) = (ctx.random, ctx.clock.step);
-        let (kt, prob) = (self.kt, self.probability);
+        let (kt, prob) = (self.kt, self.rate * ctx.clock.dt);
         list.for_each_pair_mut(
             pos,
             ctx.bx,

@@ -27,7 +27,8 @@ fn run(dt: f64) -> (f64, f64, f64) {
         None,
     )
     .unwrap();
-    let thermostat = LoweAndersen::new(1.0, 4.5, 1.0, dt).unwrap();
+    let thermostat = LoweAndersen::new(1.0, 4.5, 1.0).unwrap();
+    thermostat.check_time_step(dt).unwrap();
     let effects = Effects {
         terms: vec![Box::new(conservative)],
         modifiers: vec![Box::new(thermostat)],

@@ -6,31 +6,36 @@ use pmcore::{Modifier, ModifierContext, Stage, Vector};
 use rayon::prelude::*;
 
 /// Andersen (1980): at the end of every step each mobile particle, with probability
-/// `nu dt`, gets a fresh velocity from the Maxwell-Boltzmann distribution at `kT`
+/// `nu dt` (`dt` the scene's, `ctx.clock.dt`), gets a fresh velocity from the Maxwell-Boltzmann distribution at `kT`
 /// (each component normal with variance `kT / m`). Samples the canonical ensemble; does not
 /// conserve momentum. Random numbers per (seed, step, particle id), so any thread count
 /// gives the same trajectory.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Andersen {
     kt: f64,
-    probability: f64,
+    nu: f64,
 }
 
 impl Andersen {
-    /// Collision frequency `nu` per particle, temperature `kt`, time step `dt`.
-    pub fn new(kt: f64, nu: f64, dt: f64) -> Result<Self, MdError> {
+    /// Collision frequency `nu` per particle, temperature `kt`.
+    pub fn new(kt: f64, nu: f64) -> Result<Self, MdError> {
         positive("temperature", kt)?;
         positive("collision frequency", nu)?;
-        let p = nu * dt;
+        Ok(Self { kt, nu })
+    }
+
+    /// Refuses a time step whose collision probability `nu dt` exceeds 1.
+    pub fn check_time_step(&self, dt: f64) -> Result<(), MdError> {
+        let p = self.nu * dt;
         if p > 1.0 {
             return Err(MdError::RateTooHigh {
                 what: "collision frequency",
-                rate: nu,
+                rate: self.nu,
                 dt,
                 p,
             });
         }
-        Ok(Self { kt, probability: p })
+        Ok(())
     }
 }
 
@@ -47,7 +52,7 @@ impl<V: Vector> Modifier<V> for Andersen {
         let p = &mut *ctx.particles;
         let inv_mass = p.inv_mass_of_species().to_vec();
         let (random, step) = (ctx.random, ctx.clock.step);
-        let (kt, prob) = (self.kt, self.probability);
+        let (kt, prob) = (self.kt, self.nu * ctx.clock.dt);
         p.vel
             .par_iter_mut()
             .zip(p.id.par_iter())

@@ -56,7 +56,7 @@ fn states(count: usize) -> Vec<State> {
         skin: SKIN,
         seed: 7,
     };
-    let mut scene = liquid::<DVec3>(&spec, vec![Box::new(Andersen::new(KT, 5.0, DT).unwrap())]);
+    let mut scene = liquid::<DVec3>(&spec, vec![Box::new(Andersen::new(KT, 5.0).unwrap())]);
     run(&mut scene, 1000);
     let mut out = Vec::new();
     for k in 0..count {

@@ -110,7 +110,7 @@ fn andersen_reaches_kt_with_canonical_fluctuations() {
     let (s, start, dof) = thermostatted(
         2.0,
         3,
-        Box::new(Andersen::new(KT, 10.0, DT).unwrap()),
+        Box::new(Andersen::new(KT, 10.0).unwrap()),
         1000,
         8000,
     );

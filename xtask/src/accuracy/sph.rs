@@ -18,7 +18,7 @@ use super::{markdown_table, save_chart, write_section};
 use pm_cli::pm_sph::channel_flow::poiseuille;
 use pm_cli::pmcore::{DVec2, Recorder, Scene};
 use pm_cli::scenario::{IntegratorSpec, InteractionSpec, SystemSpec};
-use pm_cli::{Loaded, load_file, revalidate};
+use pm_cli::{Loaded, load_file};
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -64,55 +64,62 @@ fn scenario(file: &str) -> Loaded {
 fn poiseuille_scene(across: usize, fraction: f64) -> (Loaded, f64, f64, f64) {
     let mut loaded = scenario("sph_poiseuille.ron");
     let dx = 1.0 / across as f64;
-    let s = &mut loaded.scenario;
-    let SystemSpec::Channel {
-        spacing,
-        cells,
-        wall_rows,
-        ..
-    } = &mut s.system
-    else {
-        panic!("sph_poiseuille.ron is a Channel");
-    };
-    *spacing = dx;
-    cells[1] = across;
-    let wall = *wall_rows as f64 * dx;
-    for sp in &mut s.species {
-        sp.mass = dx * dx;
-    }
-    let mut g = 0.0;
-    let mut nu = 0.0;
-    for inter in &mut s.interactions {
-        match inter {
-            InteractionSpec::Sph {
-                support, fluids, ..
-            } => {
-                *support = 3.0 * dx;
-                nu = fluids[0].viscosity; // density 1: nu = mu
+    let (mut wall, mut g, mut nu) = (0.0, 0.0, 0.0);
+    loaded
+        .edit(|s| {
+            let SystemSpec::Channel {
+                spacing,
+                cells,
+                wall_rows,
+                ..
+            } = &mut s.system
+            else {
+                panic!("sph_poiseuille.ron is a Channel");
+            };
+            *spacing = dx;
+            cells[1] = across;
+            wall = *wall_rows as f64 * dx;
+            for sp in &mut s.species {
+                sp.mass = dx * dx;
             }
-            InteractionSpec::Gravity { acceleration, .. } => g = acceleration[0],
-            _ => {}
-        }
-    }
-    s.integrator = IntegratorSpec::SphVerlet {
-        dt: None,
-        skin: 0.5 * dx,
-    };
-    revalidate(&mut loaded).unwrap_or_else(|e| panic!("Poiseuille at {across} across: {e}"));
-    if let IntegratorSpec::SphVerlet { dt: Some(dt), .. } = &mut loaded.scenario.integrator {
-        *dt *= fraction;
-    }
+            for inter in &mut s.interactions {
+                match inter {
+                    InteractionSpec::Sph {
+                        support, fluids, ..
+                    } => {
+                        *support = 3.0 * dx;
+                        nu = fluids[0].viscosity; // density 1: nu = mu
+                    }
+                    InteractionSpec::Gravity { acceleration, .. } => g = acceleration[0],
+                    _ => {}
+                }
+            }
+            s.integrator = IntegratorSpec::SphVerlet {
+                dt: None,
+                skin: 0.5 * dx,
+            };
+        })
+        .unwrap_or_else(|e| panic!("Poiseuille at {across} across: {e}"));
+    let dt = fraction * loaded.checked().dt();
+    loaded
+        .edit(|s| {
+            s.integrator = IntegratorSpec::SphVerlet {
+                dt: Some(dt),
+                skin: 0.5 * dx,
+            }
+        })
+        .unwrap_or_else(|e| panic!("Poiseuille at {across} across, dt {dt}: {e}"));
     (loaded, wall, g, nu)
 }
 
 /// Runs the channel to each of [`TIMES`] and measures the profile error.
 pub fn measure_poiseuille(across: usize, fraction: f64) -> ChannelPoint {
     let (loaded, wall, g, nu) = poiseuille_scene(across, fraction);
-    let dt = loaded.scenario.integrator.dt();
+    let dt = loaded.checked().dt();
     let peak = g / (8.0 * nu);
     let start = Instant::now();
     let mut scene: Scene<DVec2> =
-        pm_cli::build::build_scene(&loaded.scenario).unwrap_or_else(|e| panic!("{e}"));
+        pm_cli::build::build_scene(loaded.checked()).unwrap_or_else(|e| panic!("{e}"));
     let mut error = 0.0f64;
     for &t in &TIMES {
         let steps = ((t - scene.time()) / dt).round() as u64;
@@ -136,20 +143,23 @@ pub fn measure_poiseuille(across: usize, fraction: f64) -> ChannelPoint {
 /// The inviscid fig. 10 block at `dt` over [`PHASE_FIELD_TIME`].
 pub fn measure_drift(dt: f64) -> DriftPoint {
     let mut loaded = scenario("fig10_phase_field_drop.ron");
-    for inter in &mut loaded.scenario.interactions {
-        if let InteractionSpec::SphPhaseField { fluids, .. } = inter {
-            for f in fluids {
-                f.viscosity = 0.0;
+    loaded
+        .edit(|s| {
+            for inter in &mut s.interactions {
+                if let InteractionSpec::SphPhaseField { fluids, .. } = inter {
+                    for f in fluids {
+                        f.viscosity = 0.0;
+                    }
+                }
             }
-        }
-    }
-    if let IntegratorSpec::SphVerlet { dt: given, .. } = &mut loaded.scenario.integrator {
-        *given = Some(dt);
-    }
-    revalidate(&mut loaded).unwrap_or_else(|e| panic!("fig. 10 at dt {dt}: {e}"));
+            if let IntegratorSpec::SphVerlet { dt: given, .. } = &mut s.integrator {
+                *given = Some(dt);
+            }
+        })
+        .unwrap_or_else(|e| panic!("fig. 10 at dt {dt}: {e}"));
     let start = Instant::now();
     let mut scene: Scene<DVec2> =
-        pm_cli::build::build_scene(&loaded.scenario).unwrap_or_else(|e| panic!("{e}"));
+        pm_cli::build::build_scene(loaded.checked()).unwrap_or_else(|e| panic!("{e}"));
     let (rec, samples) = Recorder::new(1);
     scene.add_observer(Box::new(rec));
     scene.observe_now().unwrap();

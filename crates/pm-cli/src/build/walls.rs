@@ -137,10 +137,11 @@ pub fn geometry<V: Vector>(
 }
 
 /// The fill to carve: `fill` itself, or, with `equilibrate` steps, the fill after that many
-/// steps alone in the whole box (the scenario without its walls and without gravity),
+/// steps of `dt` alone in the whole box (the scenario without its walls and without gravity),
 /// wrapped into the box. The walls then have the fluid's structure as well as its density.
 pub(super) fn equilibrated_fill<V: Vector>(
     s: &Scenario,
+    dt: f64,
     w: &WallsSpec,
     fill: Vec<V>,
 ) -> Result<Vec<V>, BuildError> {
@@ -152,7 +153,7 @@ pub(super) fn equilibrated_fill<V: Vector>(
     alone
         .interactions
         .retain(|i| !matches!(i, InteractionSpec::Gravity { .. }));
-    let mut scene = super::build_scene::<V>(&alone)?;
+    let (mut scene, _) = super::scene_of::<V>(&alone, dt)?;
     for _ in 0..w.equilibrate {
         scene.step().map_err(BuildError::Equilibration)?;
     }

@@ -4,9 +4,7 @@
 
 use super::{Problem, positive, problem, require};
 use crate::build::time_step_limits;
-use crate::scenario::{
-    EosSpec, IntegratorSpec, InteractionSpec, Scenario, SphFluidSpec, SystemSpec,
-};
+use crate::scenario::{EosSpec, InteractionSpec, Scenario, SphFluidSpec, SystemSpec};
 use pmcore::{DVec2, DVec3};
 
 /// The check that a species name is defined, reporting at the given field path.
@@ -370,12 +368,4 @@ fn silent_fluid(s: &Scenario) -> Option<(String, f64)> {
         }),
         _ => None,
     })
-}
-
-/// The `dt` the file gives (`None`: to be chosen).
-pub(super) fn given_dt(s: &Scenario) -> Option<f64> {
-    match s.integrator {
-        IntegratorSpec::SphVerlet { dt, .. } => dt,
-        _ => Some(s.integrator.dt()),
-    }
 }
