@@ -17,6 +17,10 @@ pub enum MdError {
         dt: f64,
         p: f64,
     },
+    /// A parameter of one species pair refused: the pair's index in the list the
+    /// constructor was given, and why.
+    #[error("pair {index}: {source}")]
+    Pair { index: usize, source: Box<MdError> },
     /// A Nose-Hoover chain needs at least one thermostat.
     #[error("Nose-Hoover chain length {length}; expected at least 1")]
     EmptyChain { length: usize },

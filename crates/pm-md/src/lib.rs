@@ -1,7 +1,7 @@
 //! `pm-md`: molecular and Brownian dynamics on the shared particle core.
 //!
-//! - Pair potentials ([`pmcore::PairKernel`]s): [`LennardJones`] (truncated, or truncated and
-//!   shifted) and the soft cosine repulsion [`SoftCosine`].
+//! - Pair potentials ([`pmcore::PairKernel`]s): [`LennardJones`] and [`Morse`] (truncated, or
+//!   truncated and shifted) and the soft cosine repulsion [`SoftCosine`].
 //! - Thermostats ([`pmcore::Modifier`]s): [`Andersen`], [`Berendsen`], [`NoseHooverChain`].
 //! - Brownian dynamics: [`Langevin`], the exact Ornstein-Uhlenbeck velocity update of the
 //!   BAOAB splitting (physics.md section 3), with drag toward a fluid velocity.
@@ -13,6 +13,7 @@ mod berendsen;
 mod error;
 mod langevin;
 mod lennard_jones;
+mod morse;
 mod nose_hoover;
 mod soft;
 
@@ -21,6 +22,7 @@ pub use berendsen::Berendsen;
 pub use error::MdError;
 pub use langevin::{FluidVelocity, Langevin};
 pub use lennard_jones::{LennardJones, LjPair, Truncation};
+pub use morse::{Morse, MorsePair};
 pub use nose_hoover::NoseHooverChain;
 pub use soft::{SoftCosine, SoftPair};
 

@@ -9,7 +9,9 @@
 //!   short that `u'''` is constant on it to ~1e-5 relative, we double it anyway);
 //! - round-off of the difference: each energy carries an absolute error of at most a few ulps of
 //!   the magnitudes it is built from (`|A_12| + |A_6| + |shift|` for Lennard-Jones, `A (1 + pi)`
-//!   for the soft cosine), plus `|u'| * 2 eps r` from rounding `r +- h` and squaring it; the
+//!   for the soft cosine, `D0 (e^2 + 2 e) (1 + 2 alpha r) + |shift|` for Morse, whose
+//!   exponential carries the rounding of its argument `alpha (r - r0)` as a relative error
+//!   of `alpha r` ulps), plus `|u'| * 2 eps r` from rounding `r +- h` and squaring it; the
 //!   difference divides that by `h`. We take 16 ulps per energy evaluation;
 //! - the force's own round-off, 8 ulps of `|F|`.
 //!
@@ -22,7 +24,7 @@
 //!
 //! Cost: well under a second.
 
-use pm_md::{LennardJones, LjPair, MdError, SoftCosine, SoftPair, Truncation};
+use pm_md::{LennardJones, LjPair, MdError, Morse, MorsePair, SoftCosine, SoftPair, Truncation};
 use pmcore::random::uniform;
 use pmcore::{
     DVec3, Effects, ForceTerm, PairKernel, PairTerm, Particles, RandomSource, Scene, SceneSettings,
@@ -353,4 +355,100 @@ fn binary_mixture_in_a_scene_uses_each_pair_s_parameters() {
             );
         }
     }
+}
+
+fn morse_pair() -> impl Strategy<Value = MorsePair> {
+    // From the soft wells of molecular fits (alpha r0 ~ 1) to the stiff metals (~4 to 6).
+    (0.1f64..5.0, 0.5f64..4.0, 0.8f64..1.5, 1.5f64..3.0).prop_map(|(d0, alpha, r0, rc_over_r0)| {
+        MorsePair {
+            d0,
+            alpha,
+            r0,
+            rc: rc_over_r0 * r0,
+        }
+    })
+}
+
+/// Morse reference terms at `r`: `(e, u(r), -u'(r), u'''(r))`, `e = exp(-alpha (r - r0))`.
+fn morse_terms(p: &MorsePair, r: f64) -> (f64, f64, f64, f64) {
+    let e = (-p.alpha * (r - p.r0)).exp();
+    let u = p.d0 * (e * e - 2.0 * e);
+    let force = 2.0 * p.alpha * p.d0 * (e * e - e);
+    let third = p.d0 * p.alpha.powi(3) * (2.0 * e - 8.0 * e * e);
+    (e, u, force, third)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Morse, both truncations: `force_over_r * r = -du/dr` (finite difference and closed
+    /// form), the shifted energy is the truncated one minus `u(rc)` with the same force, and
+    /// both vanish at and beyond the cutoff.
+    #[test]
+    fn morse_force_is_minus_energy_gradient(p in morse_pair(), t in truncation(), frac in 0.0f64..1.0, beyond in 0.0f64..3.0) {
+        let k = Morse::new(1, &[p], t).unwrap();
+        let r = r_in(0.7 * p.r0, p.rc, frac);
+        let h = REL_H * r;
+        let (e, u, force, third) = morse_terms(&p, r);
+        let (_, u_rc, _, _) = morse_terms(&p, p.rc);
+        let shift = if t == Truncation::Shifted { u_rc.abs() } else { 0.0 };
+        let magnitudes = p.d0 * (e * e + 2.0 * e) * (1.0 + 2.0 * p.alpha * r) + shift;
+        let got = k.force_over_r(0, 0, r * r) * r;
+        let fd = fd_force(&k, 0, 0, r, h);
+        let tol = tolerance(magnitudes, force, third, r, h);
+        prop_assert!((got - fd).abs() <= tol, "r = {r}: F r = {got}, -dE/dr (FD) = {fd}, tol {tol}");
+        prop_assert!((got - force).abs() <= tol, "r = {r}: F r = {got}, analytic {force}");
+
+        let other = match t { Truncation::Truncated => Truncation::Shifted, Truncation::Shifted => Truncation::Truncated };
+        let k2 = Morse::new(1, &[p], other).unwrap();
+        prop_assert_eq!(k.force_over_r(0, 0, r * r), k2.force_over_r(0, 0, r * r));
+        let (e_trunc, e_shift) = match t {
+            Truncation::Truncated => (k.energy(0, 0, r * r), k2.energy(0, 0, r * r)),
+            Truncation::Shifted => (k2.energy(0, 0, r * r), k.energy(0, 0, r * r)),
+        };
+        let e_tol = 16.0 * EPS * (magnitudes + u_rc.abs() * (1.0 + 2.0 * p.alpha * p.rc));
+        prop_assert!((e_trunc - e_shift - u_rc).abs() <= e_tol, "shift {} vs u(rc) {u_rc}", e_trunc - e_shift);
+        prop_assert!((e_trunc - u).abs() <= e_tol, "u(r) = {e_trunc}, analytic {u}");
+
+        let rc2 = p.rc * p.rc;
+        for r2 in [rc2, rc2 * (1.0 + beyond), 1e6 * rc2] {
+            prop_assert_eq!(k.energy(0, 0, r2), 0.0);
+            prop_assert_eq!(k.force_over_r(0, 0, r2), 0.0);
+        }
+    }
+}
+
+/// A refused Morse parameter names its pair (by index in the list given) and the parameter.
+#[test]
+fn morse_names_the_refused_pair() {
+    let good = MorsePair {
+        d0: 1.0,
+        alpha: 2.0,
+        r0: 1.0,
+        rc: 2.5,
+    };
+    let bad = MorsePair {
+        alpha: -1.0,
+        ..good
+    };
+    let err = Morse::new(2, &[good, good, bad], Truncation::Shifted).unwrap_err();
+    let MdError::Pair { index, source } = &err else {
+        panic!("not a pair error: {err}");
+    };
+    assert_eq!(*index, 2);
+    assert_eq!(
+        **source,
+        MdError::NotPositive {
+            what: "alpha",
+            value: -1.0
+        }
+    );
+    assert!(matches!(
+        Morse::new(2, &[good, good], Truncation::Shifted),
+        Err(MdError::IncompletePairTable {
+            n_species: 2,
+            expected: 3,
+            got: 2
+        })
+    ));
 }
