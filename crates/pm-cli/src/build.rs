@@ -8,20 +8,17 @@ pub(crate) use sph::{
     vdw_attraction,
 };
 
+use crate::interactions::{CheckedTerm, md};
 use crate::load::{Checked, box_lengths};
 use crate::scenario::{
     AttractionPairSpec, FluidVelocitySpec, IntegratorSpec, InteractionSpec, KernelKindSpec,
-    KernelScaleSpec, LatticeKind, ModifierSpec, PairwiseSpec, Scenario, SystemSpec, TruncationSpec,
-    VelocitySpec,
+    KernelScaleSpec, LatticeKind, ModifierSpec, PairwiseSpec, Scenario, SystemSpec, VelocitySpec,
 };
 use pm_dpd::{
     BondedDpd, Dpd, DpdPair, KernelAttraction, KernelPair, LinearAttraction, LinearPair,
     LoweAndersen, ManyBodyDpd,
 };
-use pm_md::{
-    Andersen, Berendsen, FluidVelocity, Langevin, LennardJones, LjPair, NoseHooverChain,
-    SoftCosine, SoftPair, Truncation,
-};
+use pm_md::{Andersen, Berendsen, FluidVelocity, Langevin, NoseHooverChain};
 use pm_sph::{PairwiseForce, PairwiseStrength};
 use pmcore::{
     Bonds, CoreError, Effects, ForceTerm, GrootWarren, HookeanBonds, Integrator, Kernel,
@@ -231,46 +228,20 @@ pub(crate) fn pairwise_force(
     Ok(PairwiseForce::new(s.species.len(), &list)?)
 }
 
-fn force_terms<V: Vector>(s: &Scenario) -> Result<Vec<Box<dyn ForceTerm<V>>>, BuildError> {
+fn force_terms<V: Vector>(c: &Checked) -> Result<Vec<Box<dyn ForceTerm<V>>>, BuildError> {
+    let s = c.scenario();
     let n = s.species.len();
     let mut terms: Vec<Box<dyn ForceTerm<V>>> = Vec::new();
-    for inter in &s.interactions {
+    for (inter, checked) in s.interactions.iter().zip(c.terms()) {
+        if let CheckedTerm::Md(kernel) = checked {
+            terms.push(md::term::<V>(kernel)?);
+            continue;
+        }
         match inter {
-            InteractionSpec::LennardJones { truncation, pairs } => {
-                let t = match truncation {
-                    TruncationSpec::Truncated => Truncation::Truncated,
-                    TruncationSpec::Shifted => Truncation::Shifted,
-                };
-                let list = pair_list(
-                    s,
-                    pairs,
-                    |p| &p.species,
-                    |p| LjPair {
-                        epsilon: p.epsilon,
-                        sigma: p.sigma,
-                        rc: p.cutoff,
-                    },
-                );
-                terms.push(Box::new(PairTerm::new(
-                    "Lennard-Jones",
-                    LennardJones::new(n, &list, t)?,
-                )?));
-            }
-            InteractionSpec::SoftCosine { pairs } => {
-                let list = pair_list(
-                    s,
-                    pairs,
-                    |p| &p.species,
-                    |p| SoftPair {
-                        a: p.a,
-                        rc: p.cutoff,
-                    },
-                );
-                terms.push(Box::new(PairTerm::new(
-                    "soft cosine",
-                    SoftCosine::new(n, &list)?,
-                )?));
-            }
+            // Built from their checked kernels above.
+            InteractionSpec::LennardJones { .. }
+            | InteractionSpec::SoftCosine { .. }
+            | InteractionSpec::Morse { .. } => {}
             InteractionSpec::KernelAttraction {
                 kernel,
                 scale,
@@ -428,15 +399,7 @@ pub fn build_scene<V: Vector>(c: &Checked) -> Result<Scene<V>, BuildError> {
 pub fn build_scene_with_probes<V: Vector>(
     c: &Checked,
 ) -> Result<(Scene<V>, crate::probes::Probes), BuildError> {
-    scene_of(c.scenario(), c.dt())
-}
-
-/// The scene of scenario `s` stepped by `dt`: `s` is a checked scenario, or one with a
-/// part of it left out (the walls' fill run alone).
-fn scene_of<V: Vector>(
-    s: &Scenario,
-    dt: f64,
-) -> Result<(Scene<V>, crate::probes::Probes), BuildError> {
+    let (s, dt) = (c.scenario(), c.dt());
     let lengths = box_lengths(s);
     // The bond topology of a bonded system (none otherwise).
     let mut bonds = Bonds::default();
@@ -534,11 +497,11 @@ fn scene_of<V: Vector>(
         .collect();
     let sp = species_index(s, species_name);
     let skin = s.integrator.skin();
-    let terms = force_terms::<V>(s)?;
+    let terms = force_terms::<V>(c)?;
     let mut mods = modifiers::<V>(s)?;
     let walled = match &s.walls {
         Some(w) => {
-            let fill = walls::equilibrated_fill::<V>(s, dt, w, pos.clone())?;
+            let fill = walls::equilibrated_fill::<V>(c, w, pos.clone())?;
             Some(walls::carve_walls(s, w, &bx, &fill)?)
         }
         None => None,

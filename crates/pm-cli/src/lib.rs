@@ -6,7 +6,9 @@
 pub mod analysis;
 pub mod bonded;
 pub mod build;
+mod check_error;
 pub mod eos_pressure;
+mod interactions;
 pub mod laplace;
 pub mod load;
 pub mod mobility;
@@ -21,7 +23,8 @@ pub mod stats;
 pub mod summary;
 pub mod trajectory_meta;
 
-pub use load::{CheckError, Checked, Loaded, ScenarioError, check, load_file, load_str};
+pub use check_error::CheckError;
+pub use load::{Checked, Loaded, ScenarioError, check, load_file, load_str};
 pub use run::{RunFailure, RunOptions, run};
 pub use summary::{Status, Summary};
 /// The core and the SPH engine, for xtask's sweeps, which step scenes themselves and compare

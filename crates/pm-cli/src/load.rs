@@ -3,6 +3,8 @@
 
 mod sph;
 
+use crate::check_error::{CheckError, positive, problem, require};
+use crate::interactions::{CheckedTerm, md};
 use crate::scenario::{
     AnalysisSpec, IntegratorSpec, InteractionSpec, LatticeKind, ModifierSpec, Scenario, SystemSpec,
     VelocitySpec,
@@ -60,6 +62,8 @@ pub enum ScenarioError {
 pub struct Checked {
     scenario: Scenario,
     dt: f64,
+    /// What the check of each interaction produced, in the scenario's order.
+    terms: Vec<CheckedTerm>,
 }
 
 impl Checked {
@@ -73,6 +77,31 @@ impl Checked {
         self.dt
     }
 
+    /// What the check of each interaction produced, in the scenario's order.
+    pub(crate) fn terms(&self) -> &[CheckedTerm] {
+        &self.terms
+    }
+
+    /// The scenario without its walls and its gravity, stepped by the same dt: the walls'
+    /// fill run alone in the whole box before they are carved (`build::walls`).
+    pub(crate) fn fill_alone(&self) -> Checked {
+        let mut out = self.clone();
+        out.scenario.walls = None;
+        let keep: Vec<bool> = self
+            .scenario
+            .interactions
+            .iter()
+            .map(|i| !matches!(i, InteractionSpec::Gravity { .. }))
+            .collect();
+        let mut k = keep.iter();
+        out.scenario
+            .interactions
+            .retain(|_| *k.next().unwrap_or(&true));
+        let mut k = keep.iter();
+        out.terms.retain(|_| *k.next().unwrap_or(&true));
+        out
+    }
+
     /// The same scenario with another seed (no check depends on the seed).
     pub fn with_seed(&self, seed: u64) -> Checked {
         let mut out = self.clone();
@@ -84,10 +113,11 @@ impl Checked {
 /// Checks every value of a scenario: the scene [`crate::build::build_scene`] makes of the
 /// result holds only what the scenario names, with every value the engines accept.
 pub fn check(s: &Scenario) -> Result<Checked, CheckError> {
-    let dt = validate(s)?;
+    let (dt, terms) = validate(s)?;
     Ok(Checked {
         scenario: s.clone(),
         dt,
+        terms,
     })
 }
 
@@ -204,60 +234,89 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 }
 
 /// Finds the field path in the text: each segment is the next occurrence, after the
-/// previous one, of the identifier followed by `:` or `(`. Falls back to the last segment
-/// found (or the file start).
+/// previous one, of the identifier followed by `:` or `(`; a segment `name[k]` then moves to
+/// the `k`-th entry of the list that follows. Falls back to the last segment found (or the
+/// file start).
 fn locate(text: &str, path: &[String]) -> usize {
-    let bytes = text.as_bytes();
-    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
     let mut from = 0;
-    'segments: for seg in path {
-        let mut search = from;
-        while let Some(k) = text[search..].find(seg.as_str()) {
-            let at = search + k;
-            let end = at + seg.len();
-            let before_ok = at == 0 || !is_ident(bytes[at - 1]);
-            let after = text[end..].trim_start();
-            if before_ok && (after.starts_with(':') || after.starts_with('(')) {
-                from = at;
-                continue 'segments;
+    for seg in path {
+        let (name, index) = match seg.split_once('[') {
+            Some((name, rest)) => (name, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (seg.as_str(), None),
+        };
+        let Some(at) = find_field(text, from, name) else {
+            break;
+        };
+        from = at;
+        if let Some(k) = index {
+            match nth_entry(text, from, k) {
+                Some(at) => from = at,
+                None => break,
             }
-            search = end;
         }
-        break;
     }
     from
 }
 
-/// A problem found by [`check`]: the field path and what is wrong.
-#[derive(Debug, Error)]
-#[error("`{}`: {problem}", path.join("."))]
-pub struct CheckError {
-    /// The field, outermost first (`["interactions", "Dpd", "gamma"]`).
-    pub path: Vec<String>,
-    /// What is wrong, with the value found and the value expected.
-    pub problem: String,
+/// The next occurrence at or after `from` of the identifier `name` followed by `:` or `(`.
+fn find_field(text: &str, from: usize, name: &str) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let mut search = from;
+    while let Some(k) = text[search..].find(name) {
+        let at = search + k;
+        let end = at + name.len();
+        let before_ok = at == 0 || !is_ident(bytes[at - 1]);
+        let after = text[end..].trim_start();
+        if before_ok && (after.starts_with(':') || after.starts_with('(')) {
+            return Some(at);
+        }
+        search = end;
+    }
+    None
+}
+
+/// The start of entry `k` of the first list (`[...]`) opening after `from`, skipping strings
+/// and `//` comments; `None` if the list has fewer entries.
+fn nth_entry(text: &str, from: usize, k: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let open = from + text[from..].find('[')?;
+    let (mut depth, mut count, mut i) = (0usize, 0usize, open);
+    while i < bytes.len() {
+        let b = bytes[i];
+        if b == b'"' {
+            if depth == 1 && count == k {
+                return Some(i);
+            }
+            i += 1;
+            while i < bytes.len() && bytes[i] != b'"' {
+                i += if bytes[i] == b'\\' { 2 } else { 1 };
+            }
+        } else if b == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            i += text[i..].find('\n').unwrap_or(text.len() - i);
+            continue;
+        } else {
+            if depth == 1 && count == k && !b.is_ascii_whitespace() && b != b',' && b != b']' {
+                return Some(i);
+            }
+            match b {
+                b'[' | b'(' | b'{' => depth += 1,
+                b']' | b')' | b'}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return None;
+                    }
+                }
+                b',' if depth == 1 => count += 1,
+                _ => {}
+            }
+        }
+        i += 1;
+    }
+    None
 }
 
 type Problem = CheckError;
-
-fn problem(path: &[&str], problem: impl Into<String>) -> Problem {
-    Problem {
-        path: path.iter().map(|s| s.to_string()).collect(),
-        problem: problem.into(),
-    }
-}
-
-fn require(ok: bool, path: &[&str], what: impl Into<String>) -> Result<(), Problem> {
-    if ok { Ok(()) } else { Err(problem(path, what)) }
-}
-
-fn positive(x: f64, path: &[&str]) -> Result<(), Problem> {
-    require(
-        x.is_finite() && x > 0.0,
-        path,
-        format!("got {x}, expected a positive finite number"),
-    )
-}
 
 /// The edge of the unit cell of a `kind` lattice at number `density` in `dimension`
 /// dimensions (fcc: 4 sites per cell in 3D, 2 in 2D; simple cubic: 1).
@@ -387,8 +446,9 @@ fn box_edges(lengths: &[f64], d: usize) -> Result<(), Problem> {
     Ok(())
 }
 
-/// Checks every value; returns the time step (given, or chosen from the SPH limits).
-fn validate(s: &Scenario) -> Result<f64, Problem> {
+/// Checks every value; returns the time step (given, or chosen from the SPH limits) and what
+/// the check of each interaction produced.
+fn validate(s: &Scenario) -> Result<(f64, Vec<CheckedTerm>), Problem> {
     let d = usize::from(s.dimension);
     require(
         d == 2 || d == 3,
@@ -614,7 +674,13 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
         let lengths = box_lengths(s);
         walls::validate_walls(s, w, &lengths[..d], periodic(s), &known)?;
     }
-    for inter in &s.interactions {
+    let mut terms = Vec::with_capacity(s.interactions.len());
+    for (at, inter) in s.interactions.iter().enumerate() {
+        if let Some(kernel) = md::check(s, at, inter, half_box) {
+            terms.push(CheckedTerm::Md(kernel?));
+            continue;
+        }
+        terms.push(CheckedTerm::FromSpec);
         if matches!(
             inter,
             InteractionSpec::HookeanBonds { .. } | InteractionSpec::BondedDpd { .. }
@@ -676,29 +742,6 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             continue;
         }
         let (section, pairs): (&str, Vec<(&(String, String), Vec<(&str, f64)>)>) = match inter {
-            InteractionSpec::LennardJones { pairs, .. } => (
-                "LennardJones",
-                pairs
-                    .iter()
-                    .map(|p| {
-                        (
-                            &p.species,
-                            vec![
-                                ("epsilon", p.epsilon),
-                                ("sigma", p.sigma),
-                                ("cutoff", p.cutoff),
-                            ],
-                        )
-                    })
-                    .collect(),
-            ),
-            InteractionSpec::SoftCosine { pairs } => (
-                "SoftCosine",
-                pairs
-                    .iter()
-                    .map(|p| (&p.species, vec![("cutoff", p.cutoff)]))
-                    .collect(),
-            ),
             InteractionSpec::KernelAttraction { pairs, .. }
             | InteractionSpec::LinearAttraction { pairs } => {
                 let section = if matches!(inter, InteractionSpec::LinearAttraction { .. }) {
@@ -739,14 +782,18 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
                         .collect(),
                 )
             }
-            InteractionSpec::ManyBodyDpd { .. }
+            // Checked above (each branch ends in `continue`).
+            InteractionSpec::LennardJones { .. }
+            | InteractionSpec::SoftCosine { .. }
+            | InteractionSpec::Morse { .. }
+            | InteractionSpec::ManyBodyDpd { .. }
             | InteractionSpec::HookeanBonds { .. }
             | InteractionSpec::BondedDpd { .. }
             | InteractionSpec::Gravity { .. }
             | InteractionSpec::StrainField { .. }
             | InteractionSpec::Sph { .. }
             | InteractionSpec::SphVdwAttraction { .. }
-            | InteractionSpec::SphPhaseField { .. } => unreachable!("validated above"),
+            | InteractionSpec::SphPhaseField { .. } => continue,
             InteractionSpec::Dpd { kt, sigma, pairs } => {
                 require(
                     kt.is_finite() && *kt >= 0.0,
@@ -944,5 +991,5 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             "expected 0 <= equilibration < steps",
         )?;
     }
-    Ok(dt)
+    Ok((dt, terms))
 }

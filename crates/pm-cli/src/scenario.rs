@@ -272,6 +272,22 @@ pub struct LjPairSpec {
     pub cutoff: f64,
 }
 
+/// Morse parameters of one species pair.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MorsePairSpec {
+    /// The two species.
+    pub species: (String, String),
+    /// Well depth `D0`.
+    pub d0: f64,
+    /// Stiffness `alpha` (inverse length).
+    pub alpha: f64,
+    /// Position of the minimum `r0`.
+    pub r0: f64,
+    /// Cutoff.
+    pub cutoff: f64,
+}
+
 /// Soft-repulsion parameters of one species pair.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -307,6 +323,12 @@ pub enum InteractionSpec {
     },
     /// Soft cosine repulsion `A [1 + cos(pi r / rc)]`.
     SoftCosine { pairs: Vec<SoftPairSpec> },
+    /// Morse `D0 [e^{-2 alpha (r - r0)} - 2 e^{-alpha (r - r0)}]` (LAMMPS `pair_style
+    /// morse`); every species pair must be listed.
+    Morse {
+        truncation: TruncationSpec,
+        pairs: Vec<MorsePairSpec>,
+    },
     /// Kernel-energy repulsion plus attraction `E = S_r W(r, r0_r) - S_a W(r, r0_a)`
     /// (energies in the scene's units; the review's figures give them in units of kT).
     KernelAttraction {

@@ -1,6 +1,6 @@
 //! The Lennard-Jones potential.
 
-use crate::{MdError, positive, species_pair_table};
+use crate::{MdError, of_pair, positive, species_pair_table};
 use pmcore::{F64x4, LANES, PairKernel, PairTable, Real};
 
 /// Whether the potential is only cut at `rc` or also shifted so that `u(rc) = 0`.
@@ -106,7 +106,7 @@ impl LennardJones {
     }
 
     /// Parameters for every species pair `(a, b)`, `a <= b`, in the order
-    /// `(0,0), (0,1), .., (0,n-1), (1,1), ..`.
+    /// `(0,0), (0,1), .., (0,n-1), (1,1), ..`; an error names the pair by its index.
     pub fn new(
         n_species: usize,
         pairs: &[LjPair],
@@ -121,10 +121,10 @@ impl LennardJones {
             });
         }
         let mut prepared = Vec::with_capacity(expected);
-        for p in pairs {
-            positive("epsilon", p.epsilon)?;
-            positive("sigma", p.sigma)?;
-            positive("cutoff", p.rc)?;
+        for (index, p) in pairs.iter().enumerate() {
+            positive("epsilon", p.epsilon).map_err(of_pair(index))?;
+            positive("sigma", p.sigma).map_err(of_pair(index))?;
+            positive("cutoff", p.rc).map_err(of_pair(index))?;
             let sr6 = (p.sigma / p.rc).powi(6);
             let shift = match truncation {
                 Truncation::Truncated => 0.0,

@@ -35,6 +35,14 @@ fn positive(what: &'static str, value: f64) -> Result<f64, MdError> {
     }
 }
 
+/// The error `e` about the pair at `index` of a constructor's list ([`MdError::Pair`]).
+fn of_pair(index: usize) -> impl Fn(MdError) -> MdError {
+    move |e| MdError::Pair {
+        index,
+        source: Box::new(e),
+    }
+}
+
 /// The table of per-species-pair parameters from a list of every pair (see
 /// [`pmcore::PairTable::from_upper_triangle`]).
 fn species_pair_table<P: Copy>(

@@ -1,6 +1,6 @@
 //! The Morse potential.
 
-use crate::{MdError, Truncation, positive, species_pair_table};
+use crate::{MdError, Truncation, of_pair, positive, species_pair_table};
 use pmcore::{PairKernel, PairTable};
 
 /// Parameters of one species pair.
@@ -71,14 +71,10 @@ impl Morse {
     ) -> Result<Self, MdError> {
         let mut prepared = Vec::with_capacity(pairs.len());
         for (index, p) in pairs.iter().enumerate() {
-            let of_pair = |e: MdError| MdError::Pair {
-                index,
-                source: Box::new(e),
-            };
-            positive("D0", p.d0).map_err(of_pair)?;
-            positive("alpha", p.alpha).map_err(of_pair)?;
-            positive("r0", p.r0).map_err(of_pair)?;
-            positive("cutoff", p.rc).map_err(of_pair)?;
+            positive("D0", p.d0).map_err(of_pair(index))?;
+            positive("alpha", p.alpha).map_err(of_pair(index))?;
+            positive("r0", p.r0).map_err(of_pair(index))?;
+            positive("cutoff", p.rc).map_err(of_pair(index))?;
             let mut q = Prepared {
                 d0: p.d0,
                 alpha: p.alpha,

@@ -1,6 +1,6 @@
 //! A soft repulsion for pushing overlapping particles apart and for large time steps.
 
-use crate::{MdError, positive, species_pair_table};
+use crate::{MdError, of_pair, positive, species_pair_table};
 use pmcore::{PairKernel, PairTable};
 use std::f64::consts::PI;
 
@@ -32,7 +32,8 @@ pub struct SoftCosine {
 }
 
 impl SoftCosine {
-    /// Parameters for every species pair `(a, b)`, `a <= b`, in upper-triangle order.
+    /// Parameters for every species pair `(a, b)`, `a <= b`, in upper-triangle order; an
+    /// error names the pair by its index.
     pub fn new(n_species: usize, pairs: &[SoftPair]) -> Result<Self, MdError> {
         let expected = n_species * (n_species + 1) / 2;
         if pairs.len() != expected {
@@ -42,9 +43,9 @@ impl SoftCosine {
                 got: pairs.len(),
             });
         }
-        for p in pairs {
-            positive("soft strength A", p.a)?;
-            positive("cutoff", p.rc)?;
+        for (index, p) in pairs.iter().enumerate() {
+            positive("soft strength A", p.a).map_err(of_pair(index))?;
+            positive("cutoff", p.rc).map_err(of_pair(index))?;
         }
         let max_rc = pairs.iter().map(|p| p.rc).fold(0.0, f64::max);
         Ok(Self {

@@ -2,9 +2,8 @@
 //! fill, the fluid region kept, and the bounce-back modifier (pm-walls).
 
 use super::{BuildError, species_index};
-use crate::scenario::{
-    FluidRegionSpec, GeometrySpec, InteractionSpec, Scenario, SideSpec, WallsSpec,
-};
+use crate::load::Checked;
+use crate::scenario::{FluidRegionSpec, GeometrySpec, Scenario, SideSpec, WallsSpec};
 use pm_walls::{
     BounceBack, Branch, Channel, Extruded, FractalChannel, Fracture, Geometry, Microfracture,
     Packing, PorousMedium, Side,
@@ -137,23 +136,17 @@ pub fn geometry<V: Vector>(
 }
 
 /// The fill to carve: `fill` itself, or, with `equilibrate` steps, the fill after that many
-/// steps of `dt` alone in the whole box (the scenario without its walls and without gravity),
+/// steps alone in the whole box (the scenario without its walls and without gravity),
 /// wrapped into the box. The walls then have the fluid's structure as well as its density.
 pub(super) fn equilibrated_fill<V: Vector>(
-    s: &Scenario,
-    dt: f64,
+    c: &Checked,
     w: &WallsSpec,
     fill: Vec<V>,
 ) -> Result<Vec<V>, BuildError> {
     if w.equilibrate == 0 {
         return Ok(fill);
     }
-    let mut alone = s.clone();
-    alone.walls = None;
-    alone
-        .interactions
-        .retain(|i| !matches!(i, InteractionSpec::Gravity { .. }));
-    let (mut scene, _) = super::scene_of::<V>(&alone, dt)?;
+    let mut scene = super::build_scene::<V>(&c.fill_alone())?;
     for _ in 0..w.equilibrate {
         scene.step().map_err(BuildError::Equilibration)?;
     }

@@ -1,0 +1,19 @@
+//! Each interaction of the scenario known in one place: one adapter per engine family holds
+//! the check of its variants (the file's rules, then the engine's constructor, its typed error
+//! mapped to the field path) and their build (checked engine object to force term).
+//! `load::check` and `build::build_scene` dispatch to them.
+//!
+//! Moved so far: the MD pair potentials ([`md`]). The other families are still checked in
+//! `load` and built in `build` from the scenario entry ([`CheckedTerm::FromSpec`]).
+
+pub(crate) mod md;
+mod pairs;
+
+/// What the check of one interaction produced.
+#[derive(Clone, Debug)]
+pub(crate) enum CheckedTerm {
+    /// An MD pair potential.
+    Md(md::MdKernel),
+    /// An interaction built from its scenario entry by `build` (not moved to an adapter yet).
+    FromSpec,
+}
