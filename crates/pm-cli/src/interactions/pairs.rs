@@ -80,7 +80,7 @@ impl PairList {
                 let (x, y) = e.species;
                 return Err(list.entry(k, "species", format!("pair ({x}, {y}) is listed twice")));
             }
-            if !(e.range < half_box) {
+            if e.range.is_nan() || e.range >= half_box {
                 return Err(list.entry(
                     k,
                     e.range_field,
