@@ -6,7 +6,9 @@
 pub mod analysis;
 pub mod bonded;
 pub mod build;
+mod check_error;
 pub mod eos_pressure;
+mod interactions;
 pub mod laplace;
 pub mod load;
 pub mod probes;
@@ -15,7 +17,8 @@ pub mod run;
 pub mod scenario;
 pub mod summary;
 
-pub use load::{Loaded, ScenarioError, load_file, load_str, revalidate};
+pub use check_error::CheckError;
+pub use load::{Checked, Loaded, ScenarioError, check, load_file, load_str};
 /// The analyses the summaries report (`pm-analysis`), under their former paths.
 pub use pm_analysis::{mobility, stats};
 pub use run::{RunFailure, RunOptions, run};

@@ -3,6 +3,8 @@
 
 mod sph;
 
+use crate::check_error::{CheckError, positive, problem, require};
+use crate::interactions::{CheckedTerm, md};
 use crate::scenario::{
     AnalysisSpec, IntegratorSpec, InteractionSpec, LatticeKind, ModifierSpec, Scenario, SystemSpec,
     VelocitySpec,
@@ -53,18 +55,106 @@ pub enum ScenarioError {
     },
 }
 
-/// A parsed, validated scenario with its source text (kept for the output's metadata).
+/// A scenario that passed every check, with what the checks decided: the time step (given,
+/// or chosen from the SPH limits). Only [`check`] makes one, so a `Checked` is valid; the
+/// scenario inside is read-only (an edit goes through [`check`] again).
+#[derive(Clone, Debug)]
+pub struct Checked {
+    scenario: Scenario,
+    dt: f64,
+    /// What the check of each interaction produced, in the scenario's order.
+    terms: Vec<CheckedTerm>,
+}
+
+impl Checked {
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The time step of the scene (the file's, or the largest the SPH limits admit).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// What the check of each interaction produced, in the scenario's order.
+    pub(crate) fn terms(&self) -> &[CheckedTerm] {
+        &self.terms
+    }
+
+    /// The scenario without its walls and its gravity, stepped by the same dt: the walls'
+    /// fill run alone in the whole box before they are carved (`build::walls`).
+    pub(crate) fn fill_alone(&self) -> Checked {
+        let mut out = self.clone();
+        out.scenario.walls = None;
+        let keep: Vec<bool> = self
+            .scenario
+            .interactions
+            .iter()
+            .map(|i| !matches!(i, InteractionSpec::Gravity { .. }))
+            .collect();
+        let mut k = keep.iter();
+        out.scenario
+            .interactions
+            .retain(|_| *k.next().unwrap_or(&true));
+        let mut k = keep.iter();
+        out.terms.retain(|_| *k.next().unwrap_or(&true));
+        out
+    }
+
+    /// The same scenario with another seed (no check depends on the seed).
+    pub fn with_seed(&self, seed: u64) -> Checked {
+        let mut out = self.clone();
+        out.scenario.seed = seed;
+        out
+    }
+}
+
+/// Checks every value of a scenario: the scene [`crate::build::build_scene`] makes of the
+/// result holds only what the scenario names, with every value the engines accept.
+pub fn check(s: &Scenario) -> Result<Checked, CheckError> {
+    let (dt, terms) = validate(s)?;
+    Ok(Checked {
+        scenario: s.clone(),
+        dt,
+        terms,
+    })
+}
+
+/// A parsed, checked scenario with its source text (kept for the output's metadata).
 #[derive(Clone, Debug)]
 pub struct Loaded {
-    /// The scenario.
-    pub scenario: Scenario,
+    checked: Checked,
     /// The file's text.
     pub text: String,
     /// Where it came from.
     pub origin: String,
 }
 
-/// Reads, parses and validates a scenario file.
+impl Loaded {
+    /// The checked scenario.
+    pub fn checked(&self) -> &Checked {
+        &self.checked
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.checked.scenario
+    }
+
+    /// Changes the scenario in code (a sweep's variant of a loaded file, e.g. in `cargo
+    /// xtask accuracy`) and checks the result as loading checks a file (the `SphVerlet` dt
+    /// it leaves out is chosen again). On an error the loaded scenario is unchanged; the
+    /// error names the field and the problem (there is no text to locate it in).
+    pub fn edit(&mut self, change: impl FnOnce(&mut Scenario)) -> Result<(), CheckError> {
+        let mut s = self.checked.scenario.clone();
+        change(&mut s);
+        self.checked = check(&s)?;
+        Ok(())
+    }
+}
+
+/// Reads, parses and checks a scenario file.
 pub fn load_file(path: &Path) -> Result<Loaded, ScenarioError> {
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
         path: path.to_owned(),
@@ -73,11 +163,11 @@ pub fn load_file(path: &Path) -> Result<Loaded, ScenarioError> {
     load_str(&text, &path.display().to_string())
 }
 
-/// Parses and validates scenario text; `origin` names it in messages.
+/// Parses and checks scenario text; `origin` names it in messages.
 pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
     let options =
         ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
-    let mut scenario: Scenario = options.from_str(text).map_err(|e| {
+    let scenario: Scenario = options.from_str(text).map_err(|e| {
         let (line, column) = (e.position.line, e.position.col);
         let offset = offset_of(text, line, column);
         let message = match field_before(text, offset) {
@@ -93,16 +183,10 @@ pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
             span: offset.into(),
         }
     })?;
-    let checked = validate(&scenario);
-    if let (Ok(dt), IntegratorSpec::SphVerlet { dt: chosen, .. }) =
-        (&checked, &mut scenario.integrator)
-    {
-        *chosen = Some(*dt);
-    }
-    if let Err(p) = checked {
+    let checked = check(&scenario).map_err(|p| {
         let offset = locate(text, &p.path);
         let (line, column) = line_col(text, offset);
-        return Err(ScenarioError::Invalid {
+        ScenarioError::Invalid {
             path: origin.to_owned(),
             line,
             column,
@@ -110,25 +194,13 @@ pub fn load_str(text: &str, origin: &str) -> Result<Loaded, ScenarioError> {
             problem: p.problem,
             src: NamedSource::new(origin, text.to_owned()),
             span: (offset, p.path.last().map_or(1, |s| s.len())).into(),
-        });
-    }
+        }
+    })?;
     Ok(Loaded {
-        scenario,
+        checked,
         text: text.to_owned(),
         origin: origin.to_owned(),
     })
-}
-
-/// Checks a scenario changed in code (a sweep's variant of a loaded file, e.g. in `cargo
-/// xtask accuracy`) as loading checks a file, and chooses the `SphVerlet` dt it leaves out.
-/// The error names the field and the problem (there is no text to locate it in).
-pub fn revalidate(loaded: &mut Loaded) -> Result<(), String> {
-    let dt =
-        validate(&loaded.scenario).map_err(|p| format!("`{}`: {}", p.path.join("."), p.problem))?;
-    if let IntegratorSpec::SphVerlet { dt: chosen, .. } = &mut loaded.scenario.integrator {
-        *chosen = Some(dt);
-    }
-    Ok(())
 }
 
 fn offset_of(text: &str, line: usize, column: usize) -> usize {
@@ -162,55 +234,89 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 }
 
 /// Finds the field path in the text: each segment is the next occurrence, after the
-/// previous one, of the identifier followed by `:` or `(`. Falls back to the last segment
-/// found (or the file start).
+/// previous one, of the identifier followed by `:` or `(`; a segment `name[k]` then moves to
+/// the `k`-th entry of the list that follows. Falls back to the last segment found (or the
+/// file start).
 fn locate(text: &str, path: &[String]) -> usize {
-    let bytes = text.as_bytes();
-    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
     let mut from = 0;
-    'segments: for seg in path {
-        let mut search = from;
-        while let Some(k) = text[search..].find(seg.as_str()) {
-            let at = search + k;
-            let end = at + seg.len();
-            let before_ok = at == 0 || !is_ident(bytes[at - 1]);
-            let after = text[end..].trim_start();
-            if before_ok && (after.starts_with(':') || after.starts_with('(')) {
-                from = at;
-                continue 'segments;
+    for seg in path {
+        let (name, index) = match seg.split_once('[') {
+            Some((name, rest)) => (name, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (seg.as_str(), None),
+        };
+        let Some(at) = find_field(text, from, name) else {
+            break;
+        };
+        from = at;
+        if let Some(k) = index {
+            match nth_entry(text, from, k) {
+                Some(at) => from = at,
+                None => break,
             }
-            search = end;
         }
-        break;
     }
     from
 }
 
-/// A problem found by validation: the field path and what is wrong.
-#[derive(Debug)]
-struct Problem {
-    path: Vec<String>,
-    problem: String,
-}
-
-fn problem(path: &[&str], problem: impl Into<String>) -> Problem {
-    Problem {
-        path: path.iter().map(|s| s.to_string()).collect(),
-        problem: problem.into(),
+/// The next occurrence at or after `from` of the identifier `name` followed by `:` or `(`.
+fn find_field(text: &str, from: usize, name: &str) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_';
+    let mut search = from;
+    while let Some(k) = text[search..].find(name) {
+        let at = search + k;
+        let end = at + name.len();
+        let before_ok = at == 0 || !is_ident(bytes[at - 1]);
+        let after = text[end..].trim_start();
+        if before_ok && (after.starts_with(':') || after.starts_with('(')) {
+            return Some(at);
+        }
+        search = end;
     }
+    None
 }
 
-fn require(ok: bool, path: &[&str], what: impl Into<String>) -> Result<(), Problem> {
-    if ok { Ok(()) } else { Err(problem(path, what)) }
+/// The start of entry `k` of the first list (`[...]`) opening after `from`, skipping strings
+/// and `//` comments; `None` if the list has fewer entries.
+fn nth_entry(text: &str, from: usize, k: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let open = from + text[from..].find('[')?;
+    let (mut depth, mut count, mut i) = (0usize, 0usize, open);
+    while i < bytes.len() {
+        let b = bytes[i];
+        if b == b'"' {
+            if depth == 1 && count == k {
+                return Some(i);
+            }
+            i += 1;
+            while i < bytes.len() && bytes[i] != b'"' {
+                i += if bytes[i] == b'\\' { 2 } else { 1 };
+            }
+        } else if b == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            i += text[i..].find('\n').unwrap_or(text.len() - i);
+            continue;
+        } else {
+            if depth == 1 && count == k && !b.is_ascii_whitespace() && b != b',' && b != b']' {
+                return Some(i);
+            }
+            match b {
+                b'[' | b'(' | b'{' => depth += 1,
+                b']' | b')' | b'}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return None;
+                    }
+                }
+                b',' if depth == 1 => count += 1,
+                _ => {}
+            }
+        }
+        i += 1;
+    }
+    None
 }
 
-fn positive(x: f64, path: &[&str]) -> Result<(), Problem> {
-    require(
-        x.is_finite() && x > 0.0,
-        path,
-        format!("got {x}, expected a positive finite number"),
-    )
-}
+type Problem = CheckError;
 
 /// The edge of the unit cell of a `kind` lattice at number `density` in `dimension`
 /// dimensions (fcc: 4 sites per cell in 3D, 2 in 2D; simple cubic: 1).
@@ -340,8 +446,9 @@ fn box_edges(lengths: &[f64], d: usize) -> Result<(), Problem> {
     Ok(())
 }
 
-/// Checks every value; returns the time step (given, or chosen from the SPH limits).
-fn validate(s: &Scenario) -> Result<f64, Problem> {
+/// Checks every value; returns the time step (given, or chosen from the SPH limits) and what
+/// the check of each interaction produced.
+fn validate(s: &Scenario) -> Result<(f64, Vec<CheckedTerm>), Problem> {
     let d = usize::from(s.dimension);
     require(
         d == 2 || d == 3,
@@ -538,7 +645,7 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             format!("got {kt}, expected a temperature >= 0"),
         )?;
     }
-    let (dt, skin) = (s.integrator.dt(), s.integrator.skin());
+    let skin = s.integrator.skin();
     if let IntegratorSpec::GrootWarren { lambda, .. } = s.integrator {
         require(
             (0.0..=1.0).contains(&lambda),
@@ -548,8 +655,8 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             ),
         )?;
     }
-    let given_dt = sph::given_dt(s);
-    if given_dt.is_some() {
+    let given_dt = s.integrator.given_dt();
+    if let Some(dt) = given_dt {
         positive(dt, &["integrator", "dt"])?;
     }
     positive(skin, &["integrator", "skin"])?;
@@ -558,7 +665,13 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
         let lengths = box_lengths(s);
         walls::validate_walls(s, w, &lengths[..d], periodic(s), &known)?;
     }
-    for inter in &s.interactions {
+    let mut terms = Vec::with_capacity(s.interactions.len());
+    for (at, inter) in s.interactions.iter().enumerate() {
+        if let Some(kernel) = md::check(s, at, inter, half_box) {
+            terms.push(CheckedTerm::Md(kernel?));
+            continue;
+        }
+        terms.push(CheckedTerm::FromSpec);
         if matches!(
             inter,
             InteractionSpec::HookeanBonds { .. } | InteractionSpec::BondedDpd { .. }
@@ -620,29 +733,6 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             continue;
         }
         let (section, pairs): (&str, Vec<(&(String, String), Vec<(&str, f64)>)>) = match inter {
-            InteractionSpec::LennardJones { pairs, .. } => (
-                "LennardJones",
-                pairs
-                    .iter()
-                    .map(|p| {
-                        (
-                            &p.species,
-                            vec![
-                                ("epsilon", p.epsilon),
-                                ("sigma", p.sigma),
-                                ("cutoff", p.cutoff),
-                            ],
-                        )
-                    })
-                    .collect(),
-            ),
-            InteractionSpec::SoftCosine { pairs } => (
-                "SoftCosine",
-                pairs
-                    .iter()
-                    .map(|p| (&p.species, vec![("cutoff", p.cutoff)]))
-                    .collect(),
-            ),
             InteractionSpec::KernelAttraction { pairs, .. }
             | InteractionSpec::LinearAttraction { pairs } => {
                 let section = if matches!(inter, InteractionSpec::LinearAttraction { .. }) {
@@ -683,14 +773,18 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
                         .collect(),
                 )
             }
-            InteractionSpec::ManyBodyDpd { .. }
+            // Checked above (each branch ends in `continue`).
+            InteractionSpec::LennardJones { .. }
+            | InteractionSpec::SoftCosine { .. }
+            | InteractionSpec::Morse { .. }
+            | InteractionSpec::ManyBodyDpd { .. }
             | InteractionSpec::HookeanBonds { .. }
             | InteractionSpec::BondedDpd { .. }
             | InteractionSpec::Gravity { .. }
             | InteractionSpec::StrainField { .. }
             | InteractionSpec::Sph { .. }
             | InteractionSpec::SphVdwAttraction { .. }
-            | InteractionSpec::SphPhaseField { .. } => unreachable!("validated above"),
+            | InteractionSpec::SphPhaseField { .. } => continue,
             InteractionSpec::Dpd { kt, sigma, pairs } => {
                 require(
                     kt.is_finite() && *kt >= 0.0,
@@ -888,5 +982,5 @@ fn validate(s: &Scenario) -> Result<f64, Problem> {
             "expected 0 <= equilibration < steps",
         )?;
     }
-    Ok(dt)
+    Ok((dt, terms))
 }
