@@ -253,7 +253,11 @@ impl Crate {
                 continue;
             }
             for (target, written) in self.references(module, text, &reexports) {
-                let common = module.iter().zip(&target).take_while(|(a, b)| a == b).count();
+                let common = module
+                    .iter()
+                    .zip(&target)
+                    .take_while(|(a, b)| a == b)
+                    .count();
                 if common == module.len() || common == target.len() {
                     // The same unit: a module and its ancestor or descendant.
                     continue;
@@ -284,7 +288,10 @@ impl Crate {
                     if path.first().is_some_and(|s| s == "crate") {
                         path.remove(0);
                     }
-                    if path.first().is_some_and(|s| self.modules.contains_key(&vec![s.clone()])) {
+                    if path
+                        .first()
+                        .is_some_and(|s| self.modules.contains_key(&vec![s.clone()]))
+                    {
                         out.insert(name, path);
                     }
                 }
@@ -338,8 +345,7 @@ impl Crate {
         let mut braces: Vec<(bool, bool)> = Vec::new();
         let ident = |k: usize, s: &str| t.get(k) == Some(&Token::Ident(s.into()));
         for i in 0..t.len() {
-            if braces.iter().any(|&(_, test)| test) && t[i] != Token::Open && t[i] != Token::Close
-            {
+            if braces.iter().any(|&(_, test)| test) && t[i] != Token::Open && t[i] != Token::Close {
                 continue;
             }
             match &t[i] {
@@ -355,8 +361,7 @@ impl Crate {
                 Token::Ident(kw)
                     if (kw == "crate" || kw == "super" || kw == "self")
                         && t.get(i + 1) == Some(&Token::PathSep)
-                        && (i == 0
-                            || !matches!(t[i - 1], Token::PathSep | Token::Dollar)) =>
+                        && (i == 0 || !matches!(t[i - 1], Token::PathSep | Token::Dollar)) =>
                 {
                     let inline = braces.iter().filter(|&&(m, _)| m).count();
                     for (path, _) in use_tree(&t, i + 2, Vec::new()) {
@@ -367,8 +372,7 @@ impl Crate {
                                 // `self` and each `super` first leave the inline modules.
                                 let mut hops = path.iter().take_while(|s| *s == "super").count()
                                     + usize::from(kw == "super");
-                                if hops <= inline && kw == "super" || kw == "self" && inline > 0
-                                {
+                                if hops <= inline && kw == "super" || kw == "self" && inline > 0 {
                                     continue;
                                 }
                                 hops -= inline.min(hops);
@@ -419,7 +423,12 @@ impl Crate {
                 let mut msg = format!("{}, {level}: {}", self.name, cycle.join(" -> "));
                 for w in cycle.windows(2) {
                     let evidence = &edges[&(parent.clone(), w[0].to_owned(), w[1].to_owned())];
-                    msg += &format!("\n    {} -> {}: {}", w[0], w[1], evidence.iter().cloned().collect::<Vec<_>>().join("; "));
+                    msg += &format!(
+                        "\n    {} -> {}: {}",
+                        w[0],
+                        w[1],
+                        evidence.iter().cloned().collect::<Vec<_>>().join("; ")
+                    );
                 }
                 out.push(msg);
             }
@@ -487,7 +496,9 @@ fn library_crates() -> Vec<Crate> {
 fn no_crate_has_an_import_cycle_among_its_modules() {
     let crates = library_crates();
     let names: BTreeSet<&str> = crates.iter().map(|c| c.name.as_str()).collect();
-    for c in ["pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io", "pm-cli", "xtask"] {
+    for c in [
+        "pmcore", "pm-md", "pm-dpd", "pm-sph", "pm-walls", "pm-io", "pm-cli", "xtask",
+    ] {
         assert!(names.contains(c), "library crate {c} not found: {names:?}");
     }
     let cycles: Vec<String> = crates.iter().flat_map(Crate::cycles).collect();
@@ -502,7 +513,11 @@ fn no_crate_has_an_import_cycle_among_its_modules() {
 fn synthetic(files: &[(&str, &str)]) -> Crate {
     let mut modules = BTreeMap::new();
     for (file, text) in files {
-        let mut segs: ModPath = file.trim_end_matches(".rs").split('/').map(String::from).collect();
+        let mut segs: ModPath = file
+            .trim_end_matches(".rs")
+            .split('/')
+            .map(String::from)
+            .collect();
         if segs == ["lib"] {
             segs.clear();
         }
@@ -553,8 +568,14 @@ fn the_detector_finds_cycles_through_groups_reexports_and_submodules() {
     let clean = synthetic(&[
         ("lib.rs", lib),
         ("a.rs", "use crate::b::f; mod tests { use super::*; }"),
-        ("b.rs", "mod inner; use inner::q; pub fn helper() { crate::c::h(); }"),
-        ("b/inner.rs", "use super::helper; mod tests { use super::super::helper; }"),
+        (
+            "b.rs",
+            "mod inner; use inner::q; pub fn helper() { crate::c::h(); }",
+        ),
+        (
+            "b/inner.rs",
+            "use super::helper; mod tests { use super::super::helper; }",
+        ),
         ("b/other.rs", "use super::inner::q;"),
         (
             "c.rs",

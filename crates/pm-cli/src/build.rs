@@ -1,14 +1,11 @@
 //! Turning a validated scenario into a scene: the scene holds exactly the effects the
 //! scenario names.
 
-mod sph;
-
-pub(crate) use sph::{
-    density_form, equation_of_state, fluid_species, smoothing_kernel, time_step_limits,
-    vdw_attraction,
+pub(crate) use crate::interactions::sph::{
+    density_form, fluid_species, smoothing_kernel, vdw_attraction,
 };
 
-use crate::interactions::{CheckedTerm, md};
+use crate::interactions::{CheckedTerm, kernel_kind, md, sph};
 use crate::load::{Checked, box_lengths};
 use crate::scenario::{
     AttractionPairSpec, FluidVelocitySpec, IntegratorSpec, InteractionSpec, KernelKindSpec,
@@ -22,8 +19,8 @@ use pm_md::{Andersen, Berendsen, FluidVelocity, Langevin, NoseHooverChain};
 use pm_sph::{PairwiseForce, PairwiseStrength};
 use pmcore::{
     Bonds, CoreError, Effects, ForceTerm, GrootWarren, HookeanBonds, Integrator, Kernel,
-    KernelKind, KernelScale, Modifier, PairTerm, Particles, RandomSource, Scene, SceneSettings,
-    SimBox, Species, Vector, VelocityVerlet, lattice, observables,
+    KernelScale, Modifier, PairTerm, Particles, RandomSource, Scene, SceneSettings, SimBox,
+    Species, Vector, VelocityVerlet, lattice, observables,
 };
 use thiserror::Error;
 
@@ -58,16 +55,6 @@ pub enum BuildError {
     /// The SPH engine refused a value.
     #[error(transparent)]
     Sph(#[from] pm_sph::SphError),
-}
-
-/// The pmcore kernel kind of a scenario kernel.
-pub(crate) fn kernel_kind(k: KernelKindSpec) -> KernelKind {
-    match k {
-        KernelKindSpec::CubicBSpline => KernelKind::CubicBSpline,
-        KernelKindSpec::Lucy => KernelKind::Lucy,
-        KernelKindSpec::WendlandC2 => KernelKind::WendlandC2,
-        KernelKindSpec::Quintic => KernelKind::Quintic,
-    }
 }
 
 pub(crate) fn species_index(s: &Scenario, name: &str) -> u16 {

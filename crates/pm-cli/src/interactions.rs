@@ -3,11 +3,27 @@
 //! mapped to the field path) and their build (checked engine object to force term).
 //! `load::check` and `build::build_scene` dispatch to them.
 //!
-//! Moved so far: the MD pair potentials ([`md`]). The other families are still checked in
-//! `load` and built in `build` from the scenario entry ([`CheckedTerm::FromSpec`]).
+//! Moved so far: the MD pair potentials ([`md`]) and the SPH family's builders ([`sph`], used
+//! by both `load` (the time-step limits, the equation of state) and `build`). The other
+//! families are still checked in `load` and built in `build` from the scenario entry
+//! ([`CheckedTerm::FromSpec`]).
+
+use crate::scenario::KernelKindSpec;
+use pmcore::KernelKind;
 
 pub(crate) mod md;
 mod pairs;
+pub(crate) mod sph;
+
+/// The pmcore kernel kind of a scenario kernel.
+pub(crate) fn kernel_kind(k: KernelKindSpec) -> KernelKind {
+    match k {
+        KernelKindSpec::CubicBSpline => KernelKind::CubicBSpline,
+        KernelKindSpec::Lucy => KernelKind::Lucy,
+        KernelKindSpec::WendlandC2 => KernelKind::WendlandC2,
+        KernelKindSpec::Quintic => KernelKind::Quintic,
+    }
+}
 
 /// What the check of one interaction produced.
 #[derive(Clone, Debug)]

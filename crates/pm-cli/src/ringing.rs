@@ -62,8 +62,8 @@ fn drop_run_in<V: Vector>(loaded: &Loaded, seed: u64) -> Result<DropRun, Ringing
     let s = checked.scenario();
     let mut scene: Scene<V> =
         build_scene(&checked).map_err(|source| RingingError::Build { seed, source })?;
-    let analyses = Analyses::of::<V>(s, &mut scene)
-        .map_err(|source| RingingError::Virial { seed, source })?;
+    let analyses =
+        Analyses::of::<V>(s, &mut scene).map_err(|source| RingingError::Virial { seed, source })?;
     let mut out = DropRun::default();
     let step_err = |source| RingingError::Step { seed, source };
     scene.observe_now().map_err(step_err)?;

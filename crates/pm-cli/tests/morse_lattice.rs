@@ -55,7 +55,7 @@ fn static_fcc_lattice_energy_and_pressure_match_the_lattice_sum() {
         }
     }
     let pressure = density * virial / 6.0;
-    let scene = pm_cli::build::build_scene::<DVec3>(loaded.checked()).unwrap();
+    let mut scene = pm_cli::build::build_scene::<DVec3>(loaded.checked()).unwrap();
     let n = scene.particles().len() as f64;
     let obs = scene.observe();
     let per_particle = obs.potential / n;

@@ -12,7 +12,14 @@ use pmcore::{DVec3, GrootWarren, Recorder, Scene};
 fn fluid() -> Scene<DVec3> {
     let (p, bx) = random_fluid::<DVec3>(648, 6.0, 1.0, 7);
     let gw = GrootWarren::new(0.65).unwrap();
-    scene_with(p, bx, vec![Box::new(standard_dpd(1.0))], Box::new(gw), 0.04, 7)
+    scene_with(
+        p,
+        bx,
+        vec![Box::new(standard_dpd(1.0))],
+        Box::new(gw),
+        0.04,
+        7,
+    )
 }
 
 #[test]
@@ -32,7 +39,10 @@ fn observe_between_samples_reports_the_current_state() {
     let sampled = samples.lock().unwrap();
     assert_eq!(sampled.len(), 3);
     // The energy and the (conservative) virial of the positions: bitwise the sample's.
-    assert_eq!(now, sampled[2], "observe() at step 50 against the sampled step 50");
+    assert_eq!(
+        now, sampled[2],
+        "observe() at step 50 against the sampled step 50"
+    );
     // The lattice-free random start relaxes: the step-0 values are far from these.
     assert!(
         (now.pressure - start.pressure).abs() > 0.1 && now.potential != start.potential,

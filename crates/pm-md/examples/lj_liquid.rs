@@ -27,7 +27,10 @@ pub fn run(steps: u64) -> Result<Run, Box<dyn std::error::Error>> {
         .species("Ar", 1.0)
         .positions(lattice::fcc([cells; 3], a0), 0)
         .temperature(1.44)
-        .term(PairTerm::new("LJ", LennardJones::single(lj, Truncation::Shifted)?)?)
+        .term(PairTerm::new(
+            "LJ",
+            LennardJones::single(lj, Truncation::Shifted)?,
+        )?)
         .seed(87287)
         .build()?;
     let first = scene.observe();
@@ -44,7 +47,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = std::env::args().nth(1).map_or(Ok(2000), |s| s.parse())?;
     let Run { first, last } = run(steps)?;
     let energy = |o: &pmcore::Observables| o.kinetic + o.potential;
-    println!("step {}: kT {:.4}, P {:.4}", last.step, last.temperature, last.pressure);
+    println!(
+        "step {}: kT {:.4}, P {:.4}",
+        last.step, last.temperature, last.pressure
+    );
     println!(
         "total energy per atom {:.6} -> {:.6}",
         energy(&first) / 864.0,
@@ -60,7 +66,11 @@ mod tests {
     #[test]
     fn the_lattice_melts_at_constant_energy() {
         let super::Run { first, last } = super::run(200).unwrap();
-        assert!((first.temperature - 1.44).abs() < 1e-12, "start kT {}", first.temperature);
+        assert!(
+            (first.temperature - 1.44).abs() < 1e-12,
+            "start kT {}",
+            first.temperature
+        );
         assert!(last.temperature < 1.1, "kT {}", last.temperature);
         let drift = (last.kinetic + last.potential - first.kinetic - first.potential) / 864.0;
         assert!(drift.abs() < 1e-3, "energy drift per atom {drift}");

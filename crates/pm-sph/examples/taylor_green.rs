@@ -51,7 +51,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = std::env::args().nth(1).map_or(Ok(100), |s| s.parse())?;
     let (rate, t) = run(steps)?;
     let exact = 4.0 * NU * K * K;
-    println!("kinetic energy decay rate {rate:.4} at t = {t:.4}; Navier-Stokes 4 nu k^2 = {exact:.4}");
+    println!(
+        "kinetic energy decay rate {rate:.4} at t = {t:.4}; Navier-Stokes 4 nu k^2 = {exact:.4}"
+    );
     Ok(())
 }
 
@@ -63,6 +65,9 @@ mod tests {
     fn the_vortex_decays_at_the_viscous_rate() {
         let (rate, _) = super::run(100).unwrap();
         let exact = 4.0 * super::NU * super::K * super::K;
-        assert!((rate / exact - 1.0).abs() < 0.15, "rate {rate} against {exact}");
+        assert!(
+            (rate / exact - 1.0).abs() < 0.15,
+            "rate {rate} against {exact}"
+        );
     }
 }

@@ -63,10 +63,10 @@ pub use eos::{EquationOfState, IdealGas, Tait, VanDerWaals, WEAKLY_COMPRESSIBLE_
 pub use error::SphError;
 pub use fluid::Sph;
 pub use interpolate::volumes;
+pub use limit::TimeStepLimit;
 pub use pairwise::{PairwiseForce, PairwiseStrength};
 pub use phase_field::PhaseField;
 pub use points::PointSums;
 pub use species::SphSpecies;
-pub use limit::TimeStepLimit;
 pub use time_step::{TimeStepLimits, limit_length};
 pub use wall::{DEFAULT_BETA_MAX, WallPlane};

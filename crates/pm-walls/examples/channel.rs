@@ -52,14 +52,20 @@ pub fn run(steps: u64) -> Result<([f64; BINS], usize), Box<dyn std::error::Error
             }
         }
     }
-    Ok((std::array::from_fn(|b| sum[b] / count[b] as f64), worst_inside))
+    Ok((
+        std::array::from_fn(|b| sum[b] / count[b] as f64),
+        worst_inside,
+    ))
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = std::env::args().nth(1).map_or(Ok(1500), |s| s.parse())?;
     let (profile, inside) = run(steps)?;
     for (b, v) in profile.iter().enumerate() {
-        println!("y {:.1}: v_x {v:.4}", 2.0 + 8.0 * (b as f64 + 0.5) / BINS as f64);
+        println!(
+            "y {:.1}: v_x {v:.4}",
+            2.0 + 8.0 * (b as f64 + 0.5) / BINS as f64
+        );
     }
     println!("fluid particles inside a wall after a step: at most {inside}");
     Ok(())

@@ -90,7 +90,8 @@ impl<V: Vector> SceneBuilder<V> {
     /// Adds frozen particles of species `species` at `positions` (walls: never moved, no
     /// velocity).
     pub fn frozen(mut self, positions: Vec<V>, species: u16) -> Self {
-        self.placements.push((Placement::Frozen(positions), species));
+        self.placements
+            .push((Placement::Frozen(positions), species));
         self
     }
 

@@ -5,11 +5,11 @@
 use crate::accum::Accum;
 use crate::bonds::Bonds;
 use crate::neighbours::NeighbourList;
-use crate::particle_virial::NoParticleVirial;
 use crate::particles::Particles;
 use crate::random::RandomSource;
 use crate::simbox::SimBox;
 use crate::vector::Vector;
+use thiserror::Error;
 
 /// Step-level context shared by every effect.
 #[derive(Clone, Copy, Debug)]
@@ -91,6 +91,17 @@ impl EnergyVirial {
             virial,
         }
     }
+}
+
+/// A force term that cannot split its virial over the particles (a bonded or many-body
+/// term not written for it, a one-body field with a virial of its own).
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error(
+    "the force term `{term}` does not report its virial per particle, so region pressures (Laplace tension) cannot include it"
+)]
+pub struct NoParticleVirial {
+    /// The term's name ([`ForceTerm::name`]).
+    pub term: String,
 }
 
 /// Read access to the system during a force evaluation.

@@ -10,8 +10,8 @@
 
 pub mod accum;
 pub mod bonded;
-pub mod builder;
 pub mod bonds;
+pub mod builder;
 pub mod effect;
 pub mod error;
 pub mod fields;

@@ -10,22 +10,11 @@
 //!   wrapped terms compute the same forces in the same order; the shares are an extra pass
 //!   that changes no state, so the trajectory is bitwise that of the bare scene.
 
+pub use crate::effect::NoParticleVirial;
 use crate::effect::{EnergyVirial, ForceContext, ForceTerm, Need};
 use crate::scene::Scene;
 use crate::vector::Vector;
 use std::sync::{Arc, Mutex, PoisonError};
-use thiserror::Error;
-
-/// A force term that cannot split its virial over the particles (a bonded or many-body
-/// term not written for it, a one-body field with a virial of its own).
-#[derive(Clone, Debug, PartialEq, Eq, Error)]
-#[error(
-    "the force term `{term}` does not report its virial per particle, so region pressures (Laplace tension) cannot include it"
-)]
-pub struct NoParticleVirial {
-    /// The term's name ([`ForceTerm::name`]).
-    pub term: String,
-}
 
 /// The sum over `terms` of their shares, by slot, for the system of `ctx`.
 fn sum_over_terms<V: Vector>(

@@ -85,7 +85,10 @@ pub struct Scene<V: Vector> {
 
 /// Whether `effects` acting on `particles` conserve the total momentum: no particle is
 /// frozen and every term and modifier conserves it.
-pub(crate) fn conserves_momentum<V: Vector>(particles: &Particles<V>, effects: &Effects<V>) -> bool {
+pub(crate) fn conserves_momentum<V: Vector>(
+    particles: &Particles<V>,
+    effects: &Effects<V>,
+) -> bool {
     particles.mobile_count() == particles.len()
         && effects.terms.iter().all(|t| t.conserves_momentum())
         && effects.modifiers.iter().all(|m| m.conserves_momentum())

@@ -32,7 +32,7 @@ fn check<V: Vector>(cells: [usize; 3]) {
         skin: 0.2,
         seed: 1,
     };
-    let scene = Scene::new(p, bx, effects, Box::new(VelocityVerlet), settings).unwrap();
+    let mut scene = Scene::new(p, bx, effects, Box::new(VelocityVerlet), settings).unwrap();
     let w = scene.particle_virials().unwrap();
     let total: f64 = w.iter().sum();
     let bound = 1e-12 * oracle.virial_scale;

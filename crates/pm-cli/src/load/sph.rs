@@ -3,7 +3,7 @@
 //! limit named, or chosen when the file leaves it out).
 
 use super::{Problem, positive, problem, require};
-use crate::build::time_step_limits;
+use crate::interactions::sph::time_step_limits;
 use crate::scenario::{EosSpec, InteractionSpec, Scenario, SphFluidSpec, SystemSpec};
 use pmcore::{DVec2, DVec3};
 
@@ -190,7 +190,7 @@ fn validate_fluids(
                 format!("got {background}, expected a pressure >= 0"),
             )?;
         }
-        if let Err(e) = crate::build::equation_of_state(&f.eos) {
+        if let Err(e) = crate::interactions::sph::equation_of_state(&f.eos) {
             return Err(problem(
                 &["interactions", section, "fluids", "eos"],
                 e.to_string(),
@@ -362,7 +362,7 @@ pub(super) fn time_step(s: &Scenario, given: Option<f64>) -> Result<f64, Problem
 fn silent_fluid(s: &Scenario) -> Option<(String, f64)> {
     s.interactions.iter().find_map(|i| match i {
         InteractionSpec::Sph { fluids, .. } => fluids.iter().find_map(|f| {
-            let eos = crate::build::equation_of_state(&f.eos).ok()?;
+            let eos = crate::interactions::sph::equation_of_state(&f.eos).ok()?;
             let rho0 = eos.reference_density();
             (eos.sound_speed(rho0) == 0.0).then(|| (f.species.clone(), rho0))
         }),
