@@ -45,7 +45,7 @@ pub struct Scenario {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub enum AnalysisSpec {
-    /// The largest droplet (`pmcore::droplet`): size, radius of gyration, radius,
+    /// The largest droplet (`pm_analysis::droplet`): size, radius of gyration, radius,
     /// asphericity, liquid and vapour density.
     Droplet {
         /// Link distance: particles closer than this are neighbours (use the interaction
@@ -365,7 +365,7 @@ pub enum InteractionSpec {
     /// A straining field that holds a drop deformed until time `until`, then lets it go
     /// (fig. 9's equilibrated deformed start): per unit mass `k_a (L_a / 2 pi) sin(2 pi
     /// (x_a - c_a) / L_a)` about the box centre, `k_x = strength`, the other axes
-    /// `-strength / (D - 1)` (pmcore::strain_field).
+    /// `-strength / (D - 1)` (pmcore::fields::strain).
     StrainField { strength: f64, until: f64 },
     /// A uniform body force `m g` on the particles of the listed species (gravity; the
     /// driving pressure gradient of a channel flow).
