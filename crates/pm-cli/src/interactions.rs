@@ -8,7 +8,7 @@
 //! families are still checked in `load` and built in `build` from the scenario entry
 //! ([`CheckedTerm::FromSpec`]).
 
-use crate::scenario::KernelKindSpec;
+use crate::scenario::{InteractionSpec, KernelKindSpec};
 use pmcore::KernelKind;
 
 pub(crate) mod md;
@@ -32,4 +32,20 @@ pub(crate) enum CheckedTerm {
     Md(md::MdKernel),
     /// An interaction built from its scenario entry by `build` (not moved to an adapter yet).
     FromSpec,
+}
+
+/// The force term an interaction builds, named, when that term cannot split its virial over
+/// the particles (its `ForceTerm::add_particle_virials` is the default refusal): a region
+/// pressure (the Laplace analysis) is refused for the scenario at check, where the run would
+/// refuse it when it installs `pmcore::ParticleVirialTap`. Every pair term reports (the
+/// `PairTerm` kernels, DPD's conservative force, many-body DPD, the SPH pressure term), and
+/// so does the strain field (no pair virial).
+pub(crate) fn without_particle_virial(spec: &InteractionSpec) -> Option<&'static str> {
+    match spec {
+        InteractionSpec::HookeanBonds { .. } => Some("HookeanBonds"),
+        InteractionSpec::BondedDpd { .. } => Some("BondedDpd"),
+        InteractionSpec::Gravity { .. } => Some("Gravity"),
+        InteractionSpec::SphPhaseField { .. } => Some("SphPhaseField"),
+        _ => None,
+    }
 }

@@ -612,7 +612,7 @@ fn validate(s: &Scenario) -> Result<(f64, Vec<CheckedTerm>), Problem> {
             link,
             threshold,
             species,
-            laplace: _,
+            laplace,
         } = a
         else {
             match a {
@@ -624,6 +624,19 @@ fn validate(s: &Scenario) -> Result<(f64, Vec<CheckedTerm>), Problem> {
             }
             continue;
         };
+        if *laplace
+            && let Some(term) = s
+                .interactions
+                .iter()
+                .find_map(crate::interactions::without_particle_virial)
+        {
+            return Err(problem(
+                &["analysis", "Droplet", "laplace"],
+                format!(
+                    "the Laplace pressures need every force's virial per particle; `{term}` does not report one (pair forces and StrainField do)"
+                ),
+            ));
+        }
         positive(*link, &["analysis", "Droplet", "link"])?;
         require(
             *link < half_box_of(s),

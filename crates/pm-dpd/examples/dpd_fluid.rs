@@ -46,9 +46,17 @@ fn mean(x: &[f64]) -> f64 {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = std::env::args().nth(1).map_or(Ok(1000), |s| s.parse())?;
     let run = run(steps)?;
-    let p = mean(&run.pressure);
-    // ERROR BAR: the block-averaged standard error of `run.pressure` (pm-analysis) goes here.
-    println!("pressure {p:.3} over {} samples", run.pressure.len());
+    // The block-averaged standard error, and whether the blocks reached their plateau.
+    let p = pm_analysis::estimate(&run.pressure);
+    let converged = if p.error_converged {
+        ""
+    } else {
+        " (error not converged: a lower bound)"
+    };
+    println!(
+        "pressure {:.3} +- {:.3} over {} samples{converged}",
+        p.mean, p.stderr, p.samples
+    );
     println!("temperature {:.4}", mean(&run.temperature));
     Ok(())
 }
