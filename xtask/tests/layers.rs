@@ -124,7 +124,9 @@ fn workspace_crates_respect_the_layers() {
 /// The rule for dev-dependencies (tests, examples, benches): what the crate may depend on
 /// normally, plus `pm-testkit` (test support) and `pm-analysis` (statistics of samples),
 /// plus, for an engine, a sibling engine whose physics a test or example needs (pm-walls'
-/// tests and channel example run pm-dpd's fluid between the walls). Never a crate of a
+/// tests and channel example run pm-dpd's fluid between the walls), and for pm-analysis the
+/// engines (its per-particle virial test sums the shares of every engine's pair terms,
+/// which the analyses read). Never a crate of a
 /// higher layer: no library crate's tests use pm-io, pm-render, pm-cli or xtask unless it
 /// may depend on them anyway.
 #[test]
@@ -138,7 +140,7 @@ fn dev_dependencies_respect_the_layers() {
         };
         let mut ok: Vec<&str> = normal.to_vec();
         ok.extend(["pm-testkit", "pm-analysis"]);
-        if ENGINES.contains(&krate.as_str()) {
+        if ENGINES.contains(&krate.as_str()) || krate == "pm-analysis" {
             ok.extend(ENGINES.iter().copied().filter(|e| *e != krate.as_str()));
         }
         for d in ds.iter().filter(|d| workspace.contains(d.as_str())) {
