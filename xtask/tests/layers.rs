@@ -90,24 +90,14 @@ fn allowed() -> BTreeMap<&'static str, &'static [&'static str]> {
 fn workspace_crates_respect_the_layers() {
     let deps = dependencies();
     let workspace: BTreeSet<&str> = deps.keys().map(String::as_str).collect();
-    for c in [
-        "pmcore",
-        "pm-md",
-        "pm-dpd",
-        "pm-sph",
-        "pm-walls",
-        "pm-io",
-        "pm-analysis",
-        "pm-render",
-        "pm-cli",
-        "xtask",
-    ] {
+    let allowed = allowed();
+    // Every crate the layers place is in the workspace.
+    for &c in allowed.keys() {
         assert!(
             workspace.contains(c),
             "crate {c} is missing from the workspace"
         );
     }
-    let allowed = allowed();
     for (krate, ds) in &deps {
         let Some(ok) = allowed.get(krate.as_str()) else {
             panic!("crate {krate} has no place in the layers of docs/ARCHITECTURE.md");
